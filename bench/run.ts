@@ -89,14 +89,28 @@ for (const c of CASES) {
   const wasmOut = scheme.refine(coords, c.dim, c.levels, c.closed);
   // Zero-copy: the result stays in wasm memory and JS reads it through a view (what the app draws from).
   const wasmRate = outPoints / time(() => scheme.refineInWorkspace(coords, c.dim, c.levels, c.closed));
+  // Read the view before the next call can grow (and so detach) wasm memory.
   const view = new Float64Array(wasm.memory.buffer, scheme.workspacePtr(), outPoints * c.dim);
+  let viewDiff = 0;
+  for (let i = 0; i < wasmOut.length; i++) viewDiff = Math.max(viewDiff, Math.abs(view[i] - wasmOut[i]));
+  // The same with every level its own pass (no composite rules), for comparison.
+  scheme.setCompositeLevels(false);
+  const levelRate = outPoints / time(() => scheme.refineInWorkspace(coords, c.dim, c.levels, c.closed));
+  const levelOut = scheme.refine(coords, c.dim, c.levels, c.closed);
+  scheme.setCompositeLevels(true);
   // With one copy into a fresh Float64Array (what `refine` returns).
   const wasmCopyRate = outPoints / time(() => scheme.refine(coords, c.dim, c.levels, c.closed));
 
+  // The TypeScript kernel refines level by level: it must equal the wasm core's level-by-level
+  // mode bit for bit, and the composite passes to rounding.
   const ts = new TsRefiner(rowsFromMask(c.arity, scheme.firstIndex(), scheme.weights()), c.points);
   const tsOut = ts.refine(coords, c.dim, c.levels, c.closed);
-  let maxDiff = 0;
-  for (let i = 0; i < wasmOut.length; i++) maxDiff = Math.max(maxDiff, Math.abs(wasmOut[i] - tsOut[i]), Math.abs(view[i] - wasmOut[i]));
+  let compositeDiff = viewDiff;
+  let levelDiff = 0;
+  for (let i = 0; i < wasmOut.length; i++) {
+    compositeDiff = Math.max(compositeDiff, Math.abs(wasmOut[i] - tsOut[i]));
+    levelDiff = Math.max(levelDiff, Math.abs(levelOut[i] - tsOut[i]));
+  }
   const tsRate = outPoints / time(() => ts.refine(coords, c.dim, c.levels, c.closed));
 
   let thingRate = NaN;
@@ -116,6 +130,7 @@ for (const c of CASES) {
     c.label,
     fmt(outPoints),
     fmt(wasmRate),
+    fmt(levelRate),
     fmt(wasmCopyRate),
     fmt(nativeRate),
     fmt(tsRate),
@@ -125,12 +140,12 @@ for (const c of CASES) {
     ratio(wasmRate / nativeRate),
     ratio(wasmRate / copyRate),
     c.thing ? ratio(wasmRate / thingRate) : '-',
-    maxDiff.toExponential(1),
+    `${compositeDiff.toExponential(1)} / ${levelDiff === 0 ? '0' : levelDiff.toExponential(1)}`,
   ]);
   scheme.free();
 }
 
-const header = ['case', 'points out', 'wasm (view) pts/s', 'wasm + copy', 'native', 'plain TS', '@thi.ng', 'copy', 'wasm/TS', 'wasm/native', 'wasm/copy', 'wasm/thi.ng', 'max |wasm-TS|'];
+const header = ['case', 'points out', 'wasm (view) pts/s', 'wasm 1 level/pass', 'wasm + copy', 'native', 'plain TS', '@thi.ng', 'copy', 'wasm/TS', 'wasm/native', 'wasm/copy', 'wasm/thi.ng', 'max |wasm-TS| (composite / 1 level)'];
 const widths = header.map((h, i) => Math.max(h.length, ...rows.map((r) => r[i].length)));
 const line = (cells: string[]) => `| ${cells.map((c, i) => c.padEnd(widths[i])).join(' | ')} |`;
 console.log();

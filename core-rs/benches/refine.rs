@@ -1,7 +1,7 @@
 //! Native refinement benchmark, the "native" column of `npm run bench`.
 //!
 //! `cargo bench -p asub --bench refine -- CASE...` where a case is
-//! `points,arity,dim,n,levels,closed|open`; prints one JSON object per case with the median
+//! `points,arity,dim,n,levels,closed|open[,level-by-level]`; prints one JSON object per case with the median
 //! seconds over several runs after a warm-up, and output points per second.
 
 use asub::{Refiner, Scheme, Topology, Workspace};
@@ -23,14 +23,14 @@ fn median(mut v: Vec<f64>) -> f64 {
 
 fn run_case(spec: &str) -> Result<String, String> {
     let f: Vec<&str> = spec.split(',').collect();
-    if f.len() != 6 {
-        return Err(format!("case {spec:?}: expected points,arity,dim,n,levels,closed|open"));
+    if !(6..=7).contains(&f.len()) || f.get(6).is_some_and(|x| *x != "level-by-level") {
+        return Err(format!("case {spec:?}: expected points,arity,dim,n,levels,closed|open[,level-by-level]"));
     }
     let num = |i: usize| f[i].parse::<usize>().map_err(|e| format!("case {spec:?}: {e}"));
     let (points, arity, dim, n, levels) = (num(0)?, num(1)?, num(2)?, num(3)?, num(4)?);
     let topology = if f[5] == "open" { Topology::Open } else { Topology::Closed };
     let scheme = Scheme::new(points as u32, arity as u32).map_err(|e| e.to_string())?;
-    let refiner = Refiner::new(&scheme).with_budget(u64::MAX);
+    let refiner = Refiner::new(&scheme).with_budget(u64::MAX).with_composite_levels(f.len() == 6);
     let coords = polygon(n, dim);
     let mut workspace = Workspace::new();
     let mut count = 0;

@@ -16,6 +16,7 @@ use crate::error::{Error, Result};
 use crate::lagrange::lagrange_weights_f64;
 use crate::mask::Mask;
 use crate::scheme::Scheme;
+use wide::f64x2;
 
 /// Largest point dimension accepted.
 pub const MAX_DIM: usize = 4;
@@ -130,16 +131,23 @@ pub struct Refiner {
     interior_growth: f64,
     /// The same over the one-sided end stencils of open polylines with `N` points.
     end_growth: f64,
+    /// Rules for `2, 3, ...` levels in one pass, while `a^K` stays small (see [`Composite`]).
+    composites: Vec<Composite>,
+    /// Whether [`Refiner::refine`] may use them.
+    use_composites: bool,
 }
 
 impl Refiner {
     /// A refiner for a scheme of the family; both topologies are available.
     pub fn new(scheme: &Scheme) -> Refiner {
-        let stencils = Stencils::from_mask(&Mask::from_scheme(scheme));
+        let mask = Mask::from_scheme(scheme);
+        let stencils = Stencils::from_mask(&mask);
         let points = scheme.points() as usize;
         Refiner {
             interior_growth: row_growth(&stencils),
             end_growth: end_growth(points, stencils.arity),
+            composites: composites(&mask, &stencils, points),
+            use_composites: true,
             stencils,
             points: Some(points),
             budget: DEFAULT_BUDGET,
@@ -152,10 +160,25 @@ impl Refiner {
         Refiner {
             interior_growth: row_growth(&stencils),
             end_growth: 0.0,
+            composites: composites(mask, &stencils, 0),
+            use_composites: true,
             stencils,
             points: None,
             budget: DEFAULT_BUDGET,
         }
+    }
+
+    /// With `false`, every level is its own pass of (3), as in the paper; with `true` (the
+    /// default) the last `K` levels of a request are one pass of the iterated rule
+    /// ([`Mask::iterated`]) when `a^K <= 256`.
+    ///
+    /// Both compute the same points; they round differently. The iterated weights are exact
+    /// rationals rounded once, so its points are as accurate or more, and the original points
+    /// are copied bit for bit either way. Level by level, moreover, the points of level `L - 1`
+    /// reappear bit for bit in level `L`; in one pass they agree to rounding.
+    pub fn with_composite_levels(mut self, enabled: bool) -> Refiner {
+        self.use_composites = enabled;
+        self
     }
 
     /// Sets the limit on output points per request (default [`DEFAULT_BUDGET`]).
@@ -273,7 +296,7 @@ impl Refiner {
         topology: Topology,
         out: &mut Vec<f64>,
     ) -> Result<()> {
-        let mut workspace = Workspace { buffers: [std::mem::take(out), Vec::new()] };
+        let mut workspace = Workspace { buffers: [std::mem::take(out), Vec::new()], ..Workspace::default() };
         let len = self.refine_with(&mut workspace, coords, dim, levels, topology)?.len();
         let [mut result, _] = workspace.buffers;
         result.truncate(len);
@@ -303,38 +326,108 @@ impl Refiner {
         Ok(&workspace.buffers[0][..count * dim])
     }
 
-    /// Ping-pongs between the two buffers so that the last level lands in `buffers[0]`.
     fn run<const D: usize>(&self, coords: &[f64], n: usize, levels: u32, topology: Topology, ws: &mut Workspace) {
+        let Workspace { buffers, ends } = ws;
+        self.levels::<D>(coords, n, levels, topology, buffers, Some(ends));
+    }
+
+    /// The composite rule with the most levels, at most `levels`, that applies after the
+    /// single levels before it: open polylines need room for the ends done level by level.
+    fn composite_for(&self, n: usize, levels: u32, topology: Topology) -> Option<&Composite> {
+        if !self.use_composites {
+            return None;
+        }
+        let c = self.composites.iter().rev().find(|c| c.levels <= levels)?;
+        match topology {
+            Topology::Closed => Some(c),
+            Topology::Open => {
+                let m = self.output_count(n, levels - c.levels, topology)?;
+                (m > 2 * c.open_sub as u128).then_some(c)
+            }
+        }
+    }
+
+    /// Refines `levels` times from `src` (`n` points), ping-ponging between `buffers` so that
+    /// the result lands in `buffers[0]`; returns its length. With `ends` (scratch for the ends
+    /// of open polylines) the last levels may be one composite pass, without it every level
+    /// is one pass of (3).
+    fn levels<const D: usize>(
+        &self,
+        src: &[f64],
+        n: usize,
+        levels: u32,
+        topology: Topology,
+        buffers: &mut [Vec<f64>; 2],
+        ends: Option<&mut [Vec<f64>; 2]>,
+    ) -> usize {
         let grow = |buffer: &mut Vec<f64>, len: usize| {
             if buffer.len() < len {
                 buffer.resize(len, 0.0);
             }
         };
         if levels == 0 {
-            grow(&mut ws.buffers[0], coords.len());
-            ws.buffers[0][..coords.len()].copy_from_slice(coords);
-            return;
+            grow(&mut buffers[0], src.len());
+            buffers[0][..src.len()].copy_from_slice(src);
+            return src.len();
         }
-        let a = self.stencils.arity;
-        let next_len = |m: usize| match topology {
-            Topology::Closed => m * a,
-            Topology::Open => (m - 1) * a + 1,
-        };
+        let composite = ends.as_ref().and_then(|_| self.composite_for(n, levels, topology));
+        let singles = levels - composite.map_or(0, |c| c.levels);
+        let passes = singles + u32::from(composite.is_some());
+        let mut ends = ends;
         let mut m = n;
-        for level in 1..=levels {
-            let m_next = next_len(m);
-            let (first, second) = ws.buffers.split_at_mut(1);
+        for pass in 1..=passes {
+            let (first, second) = buffers.split_at_mut(1);
             let (dst, other) =
-                if (levels - level) % 2 == 0 { (&mut first[0], &second[0]) } else { (&mut second[0], &first[0]) };
-            let src: &[f64] = if level == 1 { coords } else { &other[..m * D] };
+                if (passes - pass) % 2 == 0 { (&mut first[0], &second[0]) } else { (&mut second[0], &first[0]) };
+            let src: &[f64] = if pass == 1 { src } else { &other[..m * D] };
+            let step = composite.filter(|_| pass > singles);
+            let rows = step.map_or(self.stencils.arity, Composite::rows);
+            let m_next = match topology {
+                Topology::Closed => m * rows,
+                Topology::Open => (m - 1) * rows + 1,
+            };
             grow(dst, m_next * D);
             let dst = &mut dst[..m_next * D];
-            match topology {
-                Topology::Closed => closed_level::<D>(&self.stencils, src, dst),
-                Topology::Open => open_level::<D>(&self.stencils, self.points.unwrap_or(1), src, dst),
+            match (topology, step) {
+                (Topology::Closed, None) => {
+                    closed_level::<D>(&self.stencils, src, dst, |s, d, ks| interior::<D>(&self.stencils, s, d, ks))
+                }
+                (Topology::Closed, Some(c)) => {
+                    closed_level::<D>(&c.stencils, src, dst, |s, d, ks| interior_composite::<D>(c, s, d, ks))
+                }
+                (Topology::Open, None) => open_level::<D>(&self.stencils, self.points.unwrap_or(1), src, dst),
+                (Topology::Open, Some(c)) => {
+                    let scratch = ends.as_deref_mut().expect("composites only with scratch buffers");
+                    self.open_composite_level::<D>(c, src, dst, scratch)
+                }
             }
             m = m_next;
         }
+        m * D
+    }
+
+    /// `K` levels of an open polyline in one pass: the ends, which the one-sided rules reach,
+    /// come from refining the first and last `open_sub` points level by level (the same
+    /// operations as the full polyline there, so the same bits); the rest is the composite rule.
+    fn open_composite_level<const D: usize>(
+        &self,
+        c: &Composite,
+        src: &[f64],
+        dst: &mut [f64],
+        scratch: &mut [Vec<f64>; 2],
+    ) {
+        let m = src.len() / D;
+        let rows = c.rows();
+        let [left, right] = c.open_ends;
+        let sub = c.open_sub;
+        let head = left * rows * D;
+        let len = self.levels::<D>(&src[..sub * D], sub, c.levels, Topology::Open, scratch, None);
+        dst[..head].copy_from_slice(&scratch[0][..head.min(len)]);
+        let tail = (right * rows + 1) * D;
+        let len = self.levels::<D>(&src[(m - sub) * D..], sub, c.levels, Topology::Open, scratch, None);
+        let end = dst.len();
+        dst[end - tail..].copy_from_slice(&scratch[0][len - tail..len]);
+        interior_composite::<D>(c, src, dst, left..m - 1 - right);
     }
 }
 
@@ -342,6 +435,8 @@ impl Refiner {
 #[derive(Clone, Debug, Default)]
 pub struct Workspace {
     buffers: [Vec<f64>; 2],
+    /// Scratch for the ends of open polylines refined in one composite pass.
+    ends: [Vec<f64>; 2],
 }
 
 impl Workspace {
@@ -357,7 +452,7 @@ impl Workspace {
 
     /// Bytes currently held by the buffers.
     pub fn bytes(&self) -> usize {
-        self.buffers.iter().map(|b| b.capacity() * std::mem::size_of::<f64>()).sum()
+        self.buffers.iter().chain(&self.ends).map(|b| b.capacity() * std::mem::size_of::<f64>()).sum()
     }
 }
 
@@ -444,6 +539,186 @@ fn apply_row<const D: usize>(weights: &[f64], src: &[f64], first: usize, dst: &m
         }
     }
     dst.copy_from_slice(&acc);
+}
+
+/// Most residues of a composite rule: with `a^K <= 256` its padded weights stay in L2 and
+/// each block of `a^K` new points is long enough to amortise loading its window.
+const MAX_COMPOSITE_ROWS: u32 = 256;
+/// Widest window of a composite rule (the fixed-width kernels go up to 12 taps).
+const MAX_COMPOSITE_WIDTH: usize = 12;
+
+/// `K` levels in one pass: the rows of the iterated mask ([`Mask::iterated`]), padded with
+/// zeros to one window of `width` coarse points, so that all `a^K` new points of coarse `k`
+/// read the same points `k + lo .. k + lo + width`.
+///
+/// Each output is written once and nothing in between: for a level-8 ternary curve the
+/// intermediate levels are a third of the traffic, and the one-level kernel's passes over them
+/// are gone. Padding costs a few zero taps; `+ 0 * p` changes no bit of a finite sum.
+#[derive(Clone, Debug)]
+struct Composite {
+    levels: u32,
+    stencils: Stencils,
+    lo: i64,
+    width: usize,
+    /// `a^K` rows of `width` weights, each in both lanes of an `f64x2`, so that a tap on a
+    /// pair of coordinates is one vector multiply and one add (SSE2 natively, simd128 in wasm).
+    lanes: Vec<f64x2>,
+    /// Coarse intervals at the left and right ends of an open polyline that the one-sided end
+    /// rules reach within `K` levels; they are refined level by level.
+    open_ends: [usize; 2],
+    /// Points of the sub-polylines refined level by level at each end.
+    open_sub: usize,
+}
+
+impl Composite {
+    fn rows(&self) -> usize {
+        self.stencils.arity
+    }
+}
+
+/// The composite rules of `mask` for `K = 2, 3, ...` while `a^K <= MAX_COMPOSITE_ROWS` and the
+/// window is at most `MAX_COMPOSITE_WIDTH`; `points` is `N` (0 for user masks: closed only).
+fn composites(mask: &Mask, single: &Stencils, points: usize) -> Vec<Composite> {
+    let mut out = Vec::new();
+    for levels in 2u32.. {
+        if !mask.arity().checked_pow(levels).is_some_and(|rows| rows <= MAX_COMPOSITE_ROWS) {
+            break;
+        }
+        let Ok(iterated) = mask.iterated(levels) else { break };
+        let stencils = Stencils::from_mask(&iterated);
+        let lo = stencils.min_offset();
+        let width = (stencils.max_offset() - lo + 1) as usize;
+        if width > MAX_COMPOSITE_WIDTH {
+            break;
+        }
+        let mut lanes = vec![f64x2::ZERO; stencils.arity * width];
+        for (r, row) in stencils.rows.iter().enumerate() {
+            for (t, &w) in row.weights.iter().enumerate() {
+                lanes[r * width + (row.offset - lo) as usize + t] = f64x2::splat(w);
+            }
+        }
+        let (open_ends, open_sub) = open_margins(single, levels, lo, width, points);
+        out.push(Composite { levels, stencils, lo, width, lanes, open_ends, open_sub });
+    }
+    out
+}
+
+/// How far the one-sided rules of open polylines reach in `levels` levels, in coarse intervals
+/// from each end, and how many points the level-by-level sub-polylines at the ends need.
+///
+/// A point is *tainted* when an end rule went into it. With `T` tainted points at the left of
+/// one level, interval `kappa` of the next is tainted when `kappa < S = -min_offset` (it uses
+/// an end rule) or when it reads a tainted point (`kappa + min_offset < T`), so the next level
+/// has `T' = a max(S, T - min_offset)` tainted points. At the right, `U' = a (max_offset + U - 1)`.
+/// The composite rule is then exact for the intervals past both taints whose window fits.
+fn open_margins(single: &Stencils, levels: u32, lo: i64, width: usize, points: usize) -> ([usize; 2], usize) {
+    let a = single.arity as i64;
+    let (min_offset, max_offset) = (single.min_offset(), single.max_offset());
+    let (mut left_taint, mut right_taint) = (0i64, 0i64);
+    for _ in 0..levels {
+        left_taint = a * (-min_offset).max(left_taint - min_offset).max(0);
+        right_taint = a * (max_offset + right_taint - 1).max(0);
+    }
+    let rows = a.pow(levels);
+    let (t, u) = (left_taint.div_euclid(rows) + 1, right_taint.div_euclid(rows) + 1);
+    let left = t.max(-lo).max(0);
+    let right = u.max(lo + width as i64 - 2).max(0);
+    // The left sub-polyline's own right end must not reach its first `left` intervals.
+    let sub = (left + u).max(right + t) + 1;
+    ([left as usize, right as usize], (sub as usize).max(points).max(2))
+}
+
+/// Writes the `a^K` new points of each coarse `k` in `ks` with a composite rule.
+fn interior_composite<const D: usize>(c: &Composite, src: &[f64], dst: &mut [f64], ks: std::ops::Range<usize>) {
+    // H = ceil(D / 2) vector lanes hold a point.
+    match D {
+        1 | 2 => interior_composite_lanes::<D, 1>(c, src, dst, ks),
+        _ => interior_composite_lanes::<D, 2>(c, src, dst, ks),
+    }
+}
+
+fn interior_composite_lanes<const D: usize, const H: usize>(
+    c: &Composite,
+    src: &[f64],
+    dst: &mut [f64],
+    ks: std::ops::Range<usize>,
+) {
+    match c.width {
+        1 => interior_block::<D, H, 1>(c, src, dst, ks),
+        2 => interior_block::<D, H, 2>(c, src, dst, ks),
+        3 => interior_block::<D, H, 3>(c, src, dst, ks),
+        4 => interior_block::<D, H, 4>(c, src, dst, ks),
+        5 => interior_block::<D, H, 5>(c, src, dst, ks),
+        6 => interior_block::<D, H, 6>(c, src, dst, ks),
+        7 => interior_block::<D, H, 7>(c, src, dst, ks),
+        8 => interior_block::<D, H, 8>(c, src, dst, ks),
+        9 => interior_block::<D, H, 9>(c, src, dst, ks),
+        10 => interior_block::<D, H, 10>(c, src, dst, ks),
+        11 => interior_block::<D, H, 11>(c, src, dst, ks),
+        _ => interior_block::<D, H, 12>(c, src, dst, ks),
+    }
+}
+
+/// Point-major: the window of coarse `k` stays in registers while its `a^K` new points are
+/// made one after the other, each written once, in order.
+///
+/// Explicit `f64x2` lanes (the `wide` crate: SSE2 natively, simd128 in wasm) rather than
+/// auto-vectorisation: left to itself LLVM vectorises across consecutive new points, which
+/// needs shuffles of the window for every point and ran slower than one level at a time.
+fn interior_block<const D: usize, const H: usize, const W: usize>(
+    c: &Composite,
+    src: &[f64],
+    dst: &mut [f64],
+    ks: std::ops::Range<usize>,
+) {
+    if ks.is_empty() {
+        return;
+    }
+    let rows = c.rows();
+    let copy_old = c.stencils.rows[0].is_identity();
+    let out = &mut dst[ks.start * rows * D..ks.end * rows * D];
+    for (block, k) in out.chunks_exact_mut(rows * D).zip(ks) {
+        let first = (k as i64 + c.lo) as usize;
+        let points = &src[first * D..(first + W) * D];
+        // Odd D: the last lane pairs the last coordinate with a zero.
+        let window: [[f64x2; H]; W] = std::array::from_fn(|t| {
+            let p = &points[t * D..(t + 1) * D];
+            std::array::from_fn(|h| f64x2::new([p[2 * h], if 2 * h + 1 < D { p[2 * h + 1] } else { 0.0 }]))
+        });
+        for (new, weights) in block.chunks_exact_mut(D).zip(c.lanes.chunks_exact(W)) {
+            let weights: &[f64x2; W] = weights.try_into().expect("W taps");
+            let sum = dot_split::<H, W>(weights, &window);
+            for (h, lane) in sum.iter().enumerate() {
+                let [x, y] = lane.to_array();
+                new[2 * h] = x;
+                if 2 * h + 1 < D {
+                    new[2 * h + 1] = y;
+                }
+            }
+        }
+        if copy_old {
+            block[..D].copy_from_slice(&src[k * D..(k + 1) * D]);
+        }
+    }
+}
+
+/// `sum_t w[t] p[t]` as two interleaved sums, even taps and odd taps, added at the end: half
+/// the dependency chain of one running sum, so consecutive points overlap in the pipeline.
+#[inline(always)]
+fn dot_split<const H: usize, const W: usize>(w: &[f64x2; W], p: &[[f64x2; H]; W]) -> [f64x2; H] {
+    let mut even = [f64x2::ZERO; H];
+    let mut odd = [f64x2::ZERO; H];
+    for t in 0..W {
+        let sum = if t % 2 == 0 { &mut even } else { &mut odd };
+        for h in 0..H {
+            let term = w[t] * p[t][h];
+            sum[h] = if t < 2 { term } else { sum[h] + term };
+        }
+    }
+    if W == 1 {
+        return even;
+    }
+    std::array::from_fn(|h| even[h] + odd[h])
 }
 
 /// The coarse indices `k` whose rows all read inside `0..n`: no wrap, no clamping.
@@ -558,12 +833,18 @@ fn interior_general<const D: usize>(st: &Stencils, src: &[f64], dst: &mut [f64],
     }
 }
 
-/// One closed level: `dst[a k + r] = sum_t w_r[t] src[(k + o_r + t) mod n]`.
-fn closed_level<const D: usize>(st: &Stencils, src: &[f64], dst: &mut [f64]) {
+/// One closed level: `dst[a k + r] = sum_t w_r[t] src[(k + o_r + t) mod n]`; `interior` writes
+/// the `k` whose windows need no wrap.
+fn closed_level<const D: usize>(
+    st: &Stencils,
+    src: &[f64],
+    dst: &mut [f64],
+    interior: impl FnOnce(&[f64], &mut [f64], std::ops::Range<usize>),
+) {
     let n = src.len() / D;
     let a = st.arity;
     let inner = interior_range(st, n);
-    interior::<D>(st, src, dst, inner.clone());
+    interior(src, dst, inner.clone());
     // Near the wrap (and everywhere when the polygon is shorter than the stencil).
     for k in (0..inner.start.min(n)).chain(inner.end.max(inner.start).min(n)..n) {
         for (r, row) in st.rows.iter().enumerate() {
@@ -854,6 +1135,33 @@ mod tests {
             prop_assert_eq!(out.len() / dim, r.output_count(count, levels, topology).unwrap() as usize);
             for i in 0..count {
                 prop_assert_eq!(&out[i * step * dim..(i * step + 1) * dim], &pts[i * dim..(i + 1) * dim]);
+            }
+        }
+
+        /// The composite passes compute the same points as one level at a time, to rounding,
+        /// at both ends of open polylines too (random points: an end rule taken for the
+        /// interior one would be off by far more than rounding).
+        #[test]
+        fn composite_levels_agree_with_level_by_level(
+            n_pts in prop::sample::select(vec![2u32, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]),
+            a in 2u32..9,
+            dim in 1usize..=4,
+            count in 3usize..40,
+            levels in 0u32..6,
+            closed in any::<bool>(),
+            seed in prop::collection::vec(-1e3f64..1e3, 160),
+        ) {
+            let Ok(s) = Scheme::new(n_pts, a) else { return Ok(()) };
+            prop_assume!(u64::from(a).pow(levels) <= 4096);
+            let fast = Refiner::new(&s);
+            let slow = Refiner::new(&s).with_composite_levels(false);
+            let pts = &seed[..count * dim];
+            let topology = if closed { Topology::Closed } else { Topology::Open };
+            let y = fast.refine(pts, dim, levels, topology).unwrap();
+            let z = slow.refine(pts, dim, levels, topology).unwrap();
+            prop_assert_eq!(y.len(), z.len());
+            for (i, (p, q)) in y.iter().zip(&z).enumerate() {
+                prop_assert!((p - q).abs() <= 1e-9, "point {} coordinate {}: {} vs {}", i / dim, i % dim, p, q);
             }
         }
 

@@ -206,6 +206,14 @@ impl Scheme {
         Ok(())
     }
 
+    /// With `false`, `refine` makes every level in its own pass, as in the paper's (3); with
+    /// `true` (the default) the last levels are one pass of the iterated mask. Same points to
+    /// rounding; see `Refiner::with_composite_levels` in the Rust docs.
+    #[wasm_bindgen(js_name = setCompositeLevels)]
+    pub fn set_composite_levels(&mut self, enabled: bool) {
+        self.refiner = self.refiner.clone().with_composite_levels(enabled);
+    }
+
     /// Points that `levels` levels make from `n` points; throws when over the budget.
     #[wasm_bindgen(js_name = outputCount)]
     pub fn output_count(&self, n: usize, levels: u32, closed: bool) -> Result<f64, JsError> {

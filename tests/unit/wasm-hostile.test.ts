@@ -117,7 +117,7 @@ const coords = () => new Float64Array([0, 0, 1, 0, 1, 1, 0, 1]);
 /** The methods each class is tested with; the test also fails when the classes grow new ones. */
 const SCHEME_METHODS = [
   'analyze', 'arity', 'coefficients', 'firstIndex', 'name', 'outputCount', 'points', 'refineInWorkspace', 'refine',
-  'reproductionDegree', 'scalingFunction', 'scalingGrid', 'setBudget', 'stencilIndices', 'stencilWeights',
+  'reproductionDegree', 'scalingFunction', 'scalingGrid', 'setBudget', 'setCompositeLevels', 'stencilIndices', 'stencilWeights',
   'supportValues', 'support', 'symbolFactor', 'symbolShift', 'weights', 'workspacePtr',
 ];
 const USER_MASK_METHODS = ['analyze', 'arity', 'coefficients', 'firstIndex', 'scalingFunction', 'scalingGrid', 'supportValues'];
@@ -159,6 +159,7 @@ describe('every wasm export under hostile arguments', () => {
       ...sweep('Scheme', scheme, 'stencilIndices', [8, 1, true], [NUMBERS, NUMBERS, FLAGS], [[0, 0, true], [1, 5, false], [2 ** 32 - 1, 2 ** 32 - 2, true]]),
       ...sweep('Scheme', scheme, 'stencilWeights', [8, 1, true], [NUMBERS, NUMBERS, FLAGS], [[0, 0, true], [1, 5, false], [2 ** 32 - 1, 2 ** 32 - 2, true]]),
       ...sweep('Scheme', scheme, 'setBudget', [1000], [NUMBERS]),
+      ...sweep('Scheme', scheme, 'setCompositeLevels', [true], [FLAGS]),
       ...sweep('Scheme', scheme, 'scalingFunction', [2], [NUMBERS]),
       ...sweep('Scheme', scheme, 'scalingGrid', [2], [NUMBERS]),
     ];

@@ -19,7 +19,7 @@ use serde_json::json;
 use std::io::{self, BufRead, Read, Write};
 use std::process::ExitCode;
 
-const USAGE: &str = "usage: asub mask --points N --arity A | asub refine --points N --arity A --levels L [--open] [--budget P] < points.csv | asub analyze (--points N --arity A | --arity A --mask \"p_K,...\" [--first K]) | asub table";
+const USAGE: &str = "usage: asub mask --points N --arity A | asub refine --points N --arity A --levels L [--open] [--budget P] [--level-by-level] < points.csv | asub analyze (--points N --arity A | --arity A --mask \"p_K,...\" [--first K]) | asub table";
 
 /// A failure to report: one line, exit status 2.
 struct Failure(String);
@@ -36,6 +36,8 @@ struct Args {
     arity: Option<u32>,
     levels: Option<u32>,
     budget: Option<u64>,
+    /// One pass of (3) per level instead of composite passes (same points to rounding).
+    level_by_level: bool,
     open: bool,
     mask: Option<String>,
     first: Option<i64>,
@@ -56,6 +58,7 @@ fn parse_args(parser: &mut lexopt::Parser) -> Result<Args, Failure> {
             Long("levels") | Short('l') => args.levels = Some(parse_number("--levels", parser.value()?)?),
             Long("budget") => args.budget = Some(parse_number("--budget", parser.value()?)?),
             Long("open") => args.open = true,
+            Long("level-by-level") => args.level_by_level = true,
             Long("mask") | Short('m') => args.mask = Some(parser.value()?.to_string_lossy().into_owned()),
             Long("first") => {
                 let text = parser.value()?.to_string_lossy().into_owned();
@@ -207,7 +210,7 @@ fn refine_csv(args: &Args, input: impl Read) -> Result<String, Failure> {
     let scheme = scheme_of(args)?;
     let levels = args.levels.ok_or_else(|| Failure("missing --levels L".into()))?;
     let (coords, dim) = read_points(io::BufReader::new(input))?;
-    let mut refiner = Refiner::new(&scheme);
+    let mut refiner = Refiner::new(&scheme).with_composite_levels(!args.level_by_level);
     if let Some(budget) = args.budget {
         refiner = refiner.with_budget(budget);
     }
