@@ -5,6 +5,7 @@
 import { Scheme } from './core';
 import { type RefineClient, createDefaultClient } from './refine-client';
 import { type Shape, refinable, refinedCount } from './state';
+import { pushLevels } from './levels';
 
 /** One shape at levels 0..L: levels[0] is the control polygon (flat x,y). Empty when not refinable. */
 export interface ShapeLevels {
@@ -110,7 +111,7 @@ function refineHere(base: readonly Float64Array[], points: number, arity: number
   const made = base.slice();
   try {
     const scheme = getScheme(points, arity);
-    while (made.length <= levels) made.push(scheme.refine(made[made.length - 1], 2, 1, closed));
+    pushLevels(scheme, made, 2, levels, closed);
     return { levels: made, error: null };
   } catch (e) {
     return { levels: made, error: e instanceof Error ? e.message : String(e) };

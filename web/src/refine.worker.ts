@@ -3,6 +3,7 @@
 
 import init, { Scheme } from '@asub/wasm';
 import type { FromWorker, ToWorker } from './refine-protocol';
+import { pushLevels } from './levels';
 
 const ready = init();
 // Tells the page the worker works: an error before this means it could not start (e.g. offline).
@@ -40,14 +41,11 @@ self.addEventListener('message', (e: MessageEvent<ToWorker>) => {
     () => {
       try {
         const scheme = schemeFor(m.points, m.arity);
-        const levels: Float64Array[] = [];
-        let prev = m.coords;
-        // Level by level: the page draws every level. refine() copies each level out of wasm
+        // Every level, as the page draws them all. refine() copies each level out of wasm
         // memory once, into a buffer of its own that is then transferred, not copied again.
-        for (let l = 0; l < m.levels; l++) {
-          prev = scheme.refine(prev, m.dim, 1, m.closed);
-          levels.push(prev);
-        }
+        const made = [m.coords];
+        pushLevels(scheme, made, m.dim, m.levels, m.closed);
+        const levels = made.slice(1);
         post({ type: 'done', id: m.id, levels }, levels.map((x) => x.buffer));
       } catch (err) {
         post({ type: 'error', id: m.id, message: err instanceof Error ? err.message : String(err) });

@@ -6,6 +6,7 @@ import { sampleControlPoints } from '../space/curves';
 import { type AppState, type Shape, refinable } from '../state';
 import type { PointSet } from './points';
 import type { Box, Scene2d } from './scene2d';
+import { pushLevels } from '../levels';
 
 /** The part of the core's Scheme the exports use. */
 export interface RefiningScheme {
@@ -24,12 +25,11 @@ function flatten(shape: Shape): Float64Array {
   return out;
 }
 
-/** Levels 0..L of each shape, refined one level at a time as the playground does. */
+/** Levels 0..L of each shape, made as the playground makes them ({@link pushLevels}). */
 export function refineShapes(shapes: readonly Shape[], scheme: RefiningScheme, levels: number, closed: boolean): Float64Array[][] {
   return shapes.map((shape) => {
     const out = [flatten(shape)];
-    if (!refinable(shape.length, closed)) return out;
-    for (let l = 1; l <= levels; l++) out.push(scheme.refine(out[l - 1], 2, 1, closed));
+    if (refinable(shape.length, closed)) pushLevels(scheme, out, 2, levels, closed);
     return out;
   });
 }
