@@ -1,7 +1,9 @@
 // `npm run bench`: one table, one run, one machine. For each case: output points per second of
 // the wasm core (from Node), the native core (cargo bench), a plain TypeScript kernel, the
 // @thi.ng/geom-subdiv-curve library (binary 4-point only) and a Float64Array copy of the
-// output's size (the bandwidth limit), medians of several runs after a warm-up.
+// output's size (the bandwidth limit), medians of several runs after a warm-up. The wasm, TS and
+// copy contenders take turns run by run (see timeTogether); the native figures are the mean of a
+// run before and one after them.
 import { readFileSync } from 'node:fs';
 import { execFileSync } from 'node:child_process';
 import { cpus } from 'node:os';
@@ -39,15 +41,26 @@ function median(xs: number[]): number {
 
 /** Median seconds of `runs` calls after two warm-up calls. */
 function time(fn: () => unknown, runs = RUNS): number {
-  fn();
-  fn();
-  const times: number[] = [];
-  for (let i = 0; i < runs; i++) {
-    const t0 = performance.now();
-    fn();
-    times.push((performance.now() - t0) / 1000);
+  return timeTogether({ fn }, runs).fn;
+}
+
+/**
+ * Median seconds of each contender over `runs` rounds, after two warm-up rounds; every round
+ * times each contender once, in turn. The machine's speed drifts (a shared VM runs twice as fast
+ * at some minutes as at others), and taking turns lets the drift hit every contender alike, so
+ * that the ratios hold even when the absolute figures move.
+ */
+function timeTogether<K extends string>(contenders: Record<K, () => unknown>, runs = RUNS): Record<K, number> {
+  const names = Object.keys(contenders) as K[];
+  const times = Object.fromEntries(names.map((k) => [k, [] as number[]])) as Record<K, number[]>;
+  for (let round = 0; round < runs + 2; round++) {
+    for (const k of names) {
+      const t0 = performance.now();
+      contenders[k]();
+      if (round >= 2) times[k].push((performance.now() - t0) / 1000);
+    }
   }
-  return median(times);
+  return Object.fromEntries(names.map((k) => [k, median(times[k])])) as Record<K, number>;
 }
 
 function polygon(n: number, dim: number): Float64Array {
@@ -76,30 +89,29 @@ function nativeRates(): Map<string, number> {
 const fmt = (x: number) => (x >= 1e6 ? `${(x / 1e6).toFixed(1)}M` : x >= 1e3 ? `${(x / 1e3).toFixed(1)}k` : x.toFixed(0));
 const ratio = (x: number) => (Number.isFinite(x) ? `${x.toFixed(2)}x` : '-');
 
-console.log(`asub refinement benchmark: ${cpus().length} cores (${cpus()[0]?.model ?? 'unknown cpu'}), Node ${process.version}, median of ${RUNS} runs after 2 warm-ups`);
-console.log('building and running the native benchmark (cargo bench)...');
-const native = nativeRates();
+console.log(`asub refinement benchmark: ${cpus().length} cores (${cpus()[0]?.model ?? 'unknown cpu'}), Node ${process.version}, median of ${RUNS} runs after 2 warm-ups, contenders taking turns`);
+console.log('building and running the native benchmark (cargo bench), before and after the rest...');
+const nativeBefore = nativeRates();
 
 const rows: string[][] = [];
+const measured: { c: Case; outPoints: number; wasmRate: number; levelRate: number; wasmCopyRate: number; tsRate: number; thingRate: number; copyRate: number; diff: string }[] = [];
 for (const c of CASES) {
   const scheme = new Scheme(c.points, c.arity);
   scheme.setBudget(1e9);
   const coords = polygon(c.n, c.dim);
   const outPoints = c.closed ? c.n * c.arity ** c.levels : (c.n - 1) * c.arity ** c.levels + 1;
   const wasmOut = scheme.refine(coords, c.dim, c.levels, c.closed);
-  // Zero-copy: the result stays in wasm memory and JS reads it through a view (what the app draws from).
-  const wasmRate = outPoints / time(() => scheme.refineInWorkspace(coords, c.dim, c.levels, c.closed));
-  // Read the view before the next call can grow (and so detach) wasm memory.
+  // Zero-copy: the result stays in wasm memory and JS reads it through a view (what the app
+  // draws from). Read it before the next call can grow (and so detach) wasm memory.
+  scheme.refineInWorkspace(coords, c.dim, c.levels, c.closed);
   const view = new Float64Array(wasm.memory.buffer, scheme.workspacePtr(), outPoints * c.dim);
   let viewDiff = 0;
   for (let i = 0; i < wasmOut.length; i++) viewDiff = Math.max(viewDiff, Math.abs(view[i] - wasmOut[i]));
-  // The same with every level its own pass (no composite rules), for comparison.
-  scheme.setCompositeLevels(false);
-  const levelRate = outPoints / time(() => scheme.refineInWorkspace(coords, c.dim, c.levels, c.closed));
-  const levelOut = scheme.refine(coords, c.dim, c.levels, c.closed);
-  scheme.setCompositeLevels(true);
-  // With one copy into a fresh Float64Array (what `refine` returns).
-  const wasmCopyRate = outPoints / time(() => scheme.refine(coords, c.dim, c.levels, c.closed));
+  // The same scheme with every level its own pass (no composite rules), for comparison.
+  const oneLevel = new Scheme(c.points, c.arity);
+  oneLevel.setBudget(1e9);
+  oneLevel.setCompositeLevels(false);
+  const levelOut = oneLevel.refine(coords, c.dim, c.levels, c.closed);
 
   // The TypeScript kernel refines level by level: it must equal the wasm core's level-by-level
   // mode bit for bit, and the composite passes to rounding.
@@ -111,21 +123,38 @@ for (const c of CASES) {
     compositeDiff = Math.max(compositeDiff, Math.abs(wasmOut[i] - tsOut[i]));
     levelDiff = Math.max(levelDiff, Math.abs(levelOut[i] - tsOut[i]));
   }
-  const tsRate = outPoints / time(() => ts.refine(coords, c.dim, c.levels, c.closed));
+
+  const src = new Float64Array(outPoints * c.dim).fill(1.5);
+  const dst = new Float64Array(outPoints * c.dim);
+  const t = timeTogether({
+    wasm: () => scheme.refineInWorkspace(coords, c.dim, c.levels, c.closed),
+    level: () => oneLevel.refineInWorkspace(coords, c.dim, c.levels, c.closed),
+    // With one copy into a fresh Float64Array (what `refine` returns).
+    wasmCopy: () => scheme.refine(coords, c.dim, c.levels, c.closed),
+    ts: () => ts.refine(coords, c.dim, c.levels, c.closed),
+    copy: () => dst.set(src),
+  });
+  const [wasmRate, levelRate, wasmCopyRate, tsRate, copyRate] = [t.wasm, t.level, t.wasmCopy, t.ts, t.copy].map((x) => outPoints / x);
+  oneLevel.free();
 
   let thingRate = NaN;
   if (c.thing) {
     const pts: number[][] = [];
     for (let i = 0; i < c.n; i++) pts.push(Array.from(coords.subarray(i * c.dim, (i + 1) * c.dim)));
     const kernels = Array.from({ length: c.levels }, () => SUBDIV_DLG);
+    // Over 300x slower: taking turns with it would take minutes, and its ratio has the margin.
     thingRate = outPoints / time(() => subdivide(pts, kernels, true), 3);
   }
 
-  const src = new Float64Array(outPoints * c.dim).fill(1.5);
-  const dst = new Float64Array(outPoints * c.dim);
-  const copyRate = outPoints / time(() => dst.set(src));
+  measured.push({ c, outPoints, wasmRate, levelRate, wasmCopyRate, tsRate, thingRate, copyRate, diff: `${compositeDiff.toExponential(1)} / ${levelDiff === 0 ? '0' : levelDiff.toExponential(1)}` });
+  scheme.free();
+}
 
-  const nativeRate = native.get(c.label) ?? NaN;
+// Native rates: the mean of the runs before and after, to even out the machine's drift.
+const nativeAfter = nativeRates();
+for (const m of measured) {
+  const { c, outPoints, wasmRate, levelRate, wasmCopyRate, tsRate, thingRate, copyRate, diff } = m;
+  const nativeRate = ((nativeBefore.get(c.label) ?? NaN) + (nativeAfter.get(c.label) ?? NaN)) / 2;
   rows.push([
     c.label,
     fmt(outPoints),
@@ -140,9 +169,8 @@ for (const c of CASES) {
     ratio(wasmRate / nativeRate),
     ratio(wasmRate / copyRate),
     c.thing ? ratio(wasmRate / thingRate) : '-',
-    `${compositeDiff.toExponential(1)} / ${levelDiff === 0 ? '0' : levelDiff.toExponential(1)}`,
+    diff,
   ]);
-  scheme.free();
 }
 
 const header = ['case', 'points out', 'wasm (view) pts/s', 'wasm 1 level/pass', 'wasm + copy', 'native', 'plain TS', '@thi.ng', 'copy', 'wasm/TS', 'wasm/native', 'wasm/copy', 'wasm/thi.ng', 'max |wasm-TS| (composite / 1 level)'];
