@@ -9,6 +9,12 @@
 //! `N` nearest coarse points (fewer when the polyline is shorter), so that polynomials of degree
 //! `N - 1` are reproduced up to the ends. Old points are copied, so interpolation is bit-exact.
 //!
+//! The last `K` levels of a request (`a^K <= 256`) are one pass of the iterated mask
+//! ([`Mask::iterated`], exact rationals rounded once) unless
+//! [`Refiner::with_composite_levels`] turns that off: every output is then written once, and the
+//! intermediate levels never reach memory. At the ends of open polylines, where the one-sided
+//! rules act, those levels are still made one at a time.
+//!
 //! Every request is checked before any allocation: dimension, buffer shape, point count,
 //! finiteness, and the output size against a point budget.
 
