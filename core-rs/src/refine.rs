@@ -586,6 +586,12 @@ impl Composite {
 /// window is at most `MAX_COMPOSITE_WIDTH`; `points` is `N` (0 for user masks: closed only).
 fn composites(mask: &Mask, single: &Stencils, points: usize) -> Vec<Composite> {
     let mut out = Vec::new();
+    // The window of every level count is about `(len - 1) / (a - 1)` points (the support of the
+    // scaling function): a long user mask is refused here, before any product is computed.
+    let spread = (mask.coefficients().len() - 1) / (mask.arity() as usize - 1);
+    if spread > MAX_COMPOSITE_WIDTH {
+        return out;
+    }
     for levels in 2u32.. {
         if !mask.arity().checked_pow(levels).is_some_and(|rows| rows <= MAX_COMPOSITE_ROWS) {
             break;
@@ -962,6 +968,26 @@ mod tests {
             Refiner::from_mask(&m).refine_closed(&[1.0, 2.0, 3.0], 1, 1).unwrap(),
             vec![6.0, 0.0, 2.0, 0.0, 4.0, 0.0]
         );
+    }
+
+    #[test]
+    fn composite_rules_exist_where_they_pay() {
+        let levels = |n, a| refiner(n, a).composites.iter().map(|c| (c.levels, c.rows(), c.width)).collect::<Vec<_>>();
+        assert_eq!(levels(3, 3), [(2, 9, 4), (3, 27, 4), (4, 81, 4), (5, 243, 4)]);
+        assert_eq!(levels(4, 2).last(), Some(&(8, 256, 6)));
+        assert_eq!(levels(3, 17), []);
+        assert_eq!(levels(12, 2), [], "a 12-tap binary window would pad past the kernels");
+        // A long user mask is skipped without computing its powers.
+        let ends = |i: i64| num_rational::BigRational::from_integer(i64::from(i == 0 || i == 4000).into());
+        let long = Mask::new(2, -2000, (0..4001).map(ends).collect()).unwrap();
+        assert_eq!(long.coefficients().len(), 4001);
+        assert!(Refiner::from_mask(&long).composites.is_empty());
+        // Level by level and in one pass: the same points to rounding, the original ones exactly.
+        let pts: Vec<f64> = (0..40).map(|i| (f64::from(i) * 0.7).sin()).collect();
+        let fast = refiner(3, 3).refine_closed(&pts, 2, 6).unwrap();
+        let slow = refiner(3, 3).with_composite_levels(false).refine_closed(&pts, 2, 6).unwrap();
+        assert!(fast.iter().zip(&slow).all(|(p, q)| (p - q).abs() < 1e-14));
+        assert_ne!(fast, slow, "the composite pass rounds differently, so it did run");
     }
 
     #[test]
