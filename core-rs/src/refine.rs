@@ -376,18 +376,17 @@ impl Refiner {
             buffers[0][..src.len()].copy_from_slice(src);
             return src.len();
         }
-        let composite = ends.as_ref().and_then(|_| self.composite_for(n, levels, topology));
-        let singles = levels - composite.map_or(0, |c| c.levels);
+        let mut composite = ends.and_then(|scratch| Some((self.composite_for(n, levels, topology)?, scratch)));
+        let singles = levels - composite.as_ref().map_or(0, |(c, _)| c.levels);
         let passes = singles + u32::from(composite.is_some());
-        let mut ends = ends;
         let mut m = n;
         for pass in 1..=passes {
             let (first, second) = buffers.split_at_mut(1);
             let (dst, other) =
                 if (passes - pass) % 2 == 0 { (&mut first[0], &second[0]) } else { (&mut second[0], &first[0]) };
             let src: &[f64] = if pass == 1 { src } else { &other[..m * D] };
-            let step = composite.filter(|_| pass > singles);
-            let rows = step.map_or(self.stencils.arity, Composite::rows);
+            let step = composite.as_mut().filter(|_| pass > singles);
+            let rows = step.as_ref().map_or(self.stencils.arity, |(c, _)| c.rows());
             let m_next = match topology {
                 Topology::Closed => m * rows,
                 Topology::Open => (m - 1) * rows + 1,
@@ -398,14 +397,11 @@ impl Refiner {
                 (Topology::Closed, None) => {
                     closed_level::<D>(&self.stencils, src, dst, |s, d, ks| interior::<D>(&self.stencils, s, d, ks))
                 }
-                (Topology::Closed, Some(c)) => {
+                (Topology::Closed, Some((c, _))) => {
                     closed_level::<D>(&c.stencils, src, dst, |s, d, ks| interior_composite::<D>(c, s, d, ks))
                 }
                 (Topology::Open, None) => open_level::<D>(&self.stencils, self.points.unwrap_or(1), src, dst),
-                (Topology::Open, Some(c)) => {
-                    let scratch = ends.as_deref_mut().expect("composites only with scratch buffers");
-                    self.open_composite_level::<D>(c, src, dst, scratch)
-                }
+                (Topology::Open, Some((c, scratch))) => self.open_composite_level::<D>(c, src, dst, scratch),
             }
             m = m_next;
         }
@@ -427,8 +423,8 @@ impl Refiner {
         let [left, right] = c.open_ends;
         let sub = c.open_sub;
         let head = left * rows * D;
-        let len = self.levels::<D>(&src[..sub * D], sub, c.levels, Topology::Open, scratch, None);
-        dst[..head].copy_from_slice(&scratch[0][..head.min(len)]);
+        self.levels::<D>(&src[..sub * D], sub, c.levels, Topology::Open, scratch, None);
+        dst[..head].copy_from_slice(&scratch[0][..head]);
         let tail = (right * rows + 1) * D;
         let len = self.levels::<D>(&src[(m - sub) * D..], sub, c.levels, Topology::Open, scratch, None);
         let end = dst.len();
