@@ -1,6 +1,9 @@
 // `npm run bench:ui`: drags a control point for a few seconds in headless Chromium and prints the
-// median and 95th-percentile frame time at 1k, 100k and 1M refined points. A script, not a test:
-// it prints figures and asserts nothing about speed.
+// median and 95th-percentile frame time at 1k, 100k and 1M refined points. Frames are paced by
+// the display (16.7 ms at 60 Hz), so it also prints what the frames hide: the playground's own
+// render time per redraw (refinement on the page included, below the worker threshold) and how
+// many refined curves per second reached the screen (from the worker above the threshold, while
+// the control polygon follows the pointer every frame). A script, not a test: it prints figures and asserts nothing about speed.
 import { chromium } from '@playwright/test';
 import { CHROMIUM, startPreview } from './preview.js';
 import { cpus } from 'node:os';
@@ -30,8 +33,8 @@ try {
   const browser = await chromium.launch(CHROMIUM);
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
   console.log(`asub UI benchmark: headless Chromium, ${cpus().length} cores, drag for ${DRAG_MS} ms per case`);
-  console.log('| refined points | frames | median frame (ms) | p95 frame (ms) |');
-  console.log('|---|---|---|---|');
+  console.log('| refined points | pointer moves/s | frames | median frame (ms) | p95 frame (ms) | median render (ms) | p95 render (ms) | refined curves/s |');
+  console.log('|---|---|---|---|---|---|---|---|');
   for (const c of CASES) {
     await page.goto(`${BASE}?view=2d&pts=4&a=10&lv=${c.levels}&closed=1&p=${CONTROL}`);
     const curve = page.getByTestId('refined-curve');
@@ -42,34 +45,52 @@ try {
     if (!box) throw new Error('no control point on screen');
     const x0 = box.x + box.width / 2;
     const y0 = box.y + box.height / 2;
-    // Frame times from requestAnimationFrame while the drag runs.
-    await page.evaluate(() => {
-      const w = window as unknown as { __frames: number[]; __last: number; __on: boolean };
-      w.__frames = [];
-      w.__on = true;
-      w.__last = performance.now();
-      const tick = (t: number) => {
-        w.__frames.push(t - w.__last);
-        w.__last = t;
-        if (w.__on) requestAnimationFrame(tick);
-      };
-      requestAnimationFrame(tick);
-    });
-    await page.mouse.move(x0, y0);
-    await page.mouse.down();
-    const start = Date.now();
-    let i = 0;
-    while (Date.now() - start < DRAG_MS) {
-      i++;
-      await page.mouse.move(x0 + 40 * Math.sin(i / 10), y0 + 40 * Math.cos(i / 13));
-    }
-    await page.mouse.up();
-    const frames = await page.evaluate(() => {
-      const w = window as unknown as { __frames: number[]; __on: boolean };
-      w.__on = false;
-      return w.__frames.slice(1);
-    });
-    console.log(`| ${c.label} (${count}) | ${frames.length} | ${quantile(frames, 0.5).toFixed(1)} | ${quantile(frames, 0.95).toFixed(1)} |`);
+    // The drag runs inside the page, one pointer move per display frame: Playwright's own mouse
+    // moves cost a round trip each (about 7 a second on this machine), too few to load the app.
+    // d3-drag takes synthetic mouse events like real ones (mousedown on the handle, then moves
+    // and the mouseup on the window).
+    const result = await page.evaluate(
+      ({ x0, y0, ms }) =>
+        new Promise<{ frames: number[]; renders: number[]; pictures: number; moves: number; seconds: number }>((resolve) => {
+          const canvas = document.querySelector('[data-testid="refined-curve"]') as HTMLCanvasElement;
+          const handle = document.querySelector('[data-testid="control-point"]') as SVGElement;
+          const renders: number[] = [];
+          // Every redraw of the playground stamps the canvas with its duration and with the
+          // count of refined pictures it has taken so far (the worker's included).
+          const pictures0 = Number(canvas.dataset.pictures);
+          const observer = new MutationObserver((records) => {
+            for (let r = 0; r < records.length; r++) renders.push(Number(canvas.dataset.renderMs));
+          });
+          observer.observe(canvas, { attributes: true, attributeFilter: ['data-render-ms'] });
+          const mouse = (type: string, target: EventTarget, x: number, y: number) =>
+            target.dispatchEvent(new MouseEvent(type, { clientX: x, clientY: y, bubbles: true, cancelable: true, view: window, button: 0 }));
+          mouse('mousedown', handle, x0, y0);
+          const frames: number[] = [];
+          const start = performance.now();
+          let last = start;
+          let moves = 0;
+          const tick = (t: number) => {
+            frames.push(t - last);
+            last = t;
+            if (t - start < ms) {
+              moves++;
+              mouse('mousemove', window, x0 + 40 * Math.sin(moves / 10), y0 + 40 * Math.cos(moves / 13));
+              requestAnimationFrame(tick);
+            } else {
+              mouse('mouseup', window, x0, y0);
+              observer.disconnect();
+              resolve({ frames: frames.slice(1), renders, pictures: Number(canvas.dataset.pictures) - pictures0, moves, seconds: (t - start) / 1000 });
+            }
+          };
+          requestAnimationFrame(tick);
+        }),
+      { x0, y0, ms: DRAG_MS },
+    );
+    const { frames, renders: renderMs, pictures, moves, seconds } = result;
+    const fresh = pictures / seconds;
+    console.log(
+      `| ${c.label} (${count}) | ${(moves / seconds).toFixed(0)} | ${frames.length} | ${quantile(frames, 0.5).toFixed(1)} | ${quantile(frames, 0.95).toFixed(1)} | ${quantile(renderMs, 0.5).toFixed(1)} | ${quantile(renderMs, 0.95).toFixed(1)} | ${fresh.toFixed(0)} |`,
+    );
   }
   await browser.close();
 } finally {

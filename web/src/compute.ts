@@ -202,8 +202,16 @@ export class Refiner {
     return out;
   }
 
+  /** How many refined pictures have been taken for display so far (tools count it to see progress). */
+  get pictures(): number {
+    return this.shown;
+  }
+
+  private shown = 0;
+
   private show(slotId: string, slot: Slot, shape: Shape, key: string, levels: Float64Array[], error: string | null, seq: number): void {
     if (seq < slot.seq) return;
+    if (slot.levels !== levels) this.shown++;
     slot.shape = shape;
     slot.key = key;
     slot.levels = levels;

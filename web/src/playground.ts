@@ -465,6 +465,7 @@ export class Playground {
     const pending = this.refiner.pending;
     this.refining.hidden = !pending;
     this.canvas.dataset.refining = String(pending);
+    this.canvas.dataset.pictures = String(this.refiner.pictures);
     this.canvas.dataset.renderMs = (performance.now() - t0).toFixed(1);
   }
 
