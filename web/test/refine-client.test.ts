@@ -155,7 +155,11 @@ describe('Refiner with a worker', () => {
     let updates = 0;
     const r = new Refiner({ client, threshold: 100, onUpdate: () => updates++ });
     const a = square(0);
+    expect(r.pictures).toBe(0);
     const small = r.all([a], 3, 3, 2, true);
+    expect(r.pictures).toBe(1);
+    r.all([a], 3, 3, 2, true);
+    expect(r.pictures).toBe(1); // nothing new to show
     expect(small[0].pending).toBeUndefined();
     expect(small[0].levels.map((l) => l.length / 2)).toEqual([4, 12, 36]);
     expect(workers).toHaveLength(0); // no worker for small pictures
@@ -173,8 +177,10 @@ describe('Refiner with a worker', () => {
     const moved = r.all([b], 3, 3, 4, true);
     expect(moved[0].pending).toBe(true);
     expect(Array.from(moved[0].levels[0])).toEqual([0, 0, 1.5, 0, 1, 1, 0, 1]);
+    const before = r.pictures;
     workers[0].answer(); // a's result: shown while b's is made
     expect(updates).toBe(1);
+    expect(r.pictures).toBe(before + 1); // progress during a drag counts as a picture
     expect(r.all([b], 3, 3, 4, true)[0].pending).toBe(true);
     workers[0].answer();
     const done = r.all([b], 3, 3, 4, true);
