@@ -22,6 +22,7 @@ use crate::error::{Error, Result};
 use crate::lagrange::lagrange_weights_f64;
 use crate::mask::Mask;
 use crate::scheme::Scheme;
+use std::sync::OnceLock;
 use wide::f64x2;
 
 /// Largest point dimension accepted.
@@ -137,8 +138,11 @@ pub struct Refiner {
     interior_growth: f64,
     /// The same over the one-sided end stencils of open polylines with `N` points.
     end_growth: f64,
-    /// Rules for `2, 3, ...` levels in one pass, while `a^K` stays small (see [`Composite`]).
-    composites: Vec<Composite>,
+    /// The mask, kept to build the composite rules when a request first needs them.
+    mask: Mask,
+    /// Rules for `2, 3, ...` levels in one pass, while `a^K` stays small (see [`Composite`]);
+    /// built on first use, since they cost up to ~10 ms for wide masks of large arity.
+    composites: OnceLock<Vec<Composite>>,
     /// Whether [`Refiner::refine`] may use them.
     use_composites: bool,
 }
@@ -152,7 +156,8 @@ impl Refiner {
         Refiner {
             interior_growth: row_growth(&stencils),
             end_growth: end_growth(points, stencils.arity),
-            composites: composites(&mask, &stencils, points),
+            mask,
+            composites: OnceLock::new(),
             use_composites: true,
             stencils,
             points: Some(points),
@@ -166,7 +171,8 @@ impl Refiner {
         Refiner {
             interior_growth: row_growth(&stencils),
             end_growth: 0.0,
-            composites: composites(mask, &stencils, 0),
+            mask: mask.clone(),
+            composites: OnceLock::new(),
             use_composites: true,
             stencils,
             points: None,
@@ -337,13 +343,21 @@ impl Refiner {
         self.levels::<D>(coords, n, levels, topology, buffers, Some(ends));
     }
 
+    /// The composite rules, built on first use.
+    fn composites(&self) -> &[Composite] {
+        self.composites.get_or_init(|| composites(&self.mask, &self.stencils, self.points.unwrap_or(0)))
+    }
+
     /// The composite rule with the most levels, at most `levels`, that applies after the
     /// single levels before it: open polylines need room for the ends done level by level.
     fn composite_for(&self, n: usize, levels: u32, topology: Topology) -> Option<&Composite> {
         if !self.use_composites {
             return None;
         }
-        let c = self.composites.iter().rev().find(|c| c.levels <= levels)?;
+        if levels < 2 {
+            return None;
+        }
+        let c = self.composites().iter().rev().find(|c| c.levels <= levels)?;
         match topology {
             Topology::Closed => Some(c),
             Topology::Open => {
@@ -968,7 +982,8 @@ mod tests {
 
     #[test]
     fn composite_rules_exist_where_they_pay() {
-        let levels = |n, a| refiner(n, a).composites.iter().map(|c| (c.levels, c.rows(), c.width)).collect::<Vec<_>>();
+        let levels =
+            |n, a| refiner(n, a).composites().iter().map(|c| (c.levels, c.rows(), c.width)).collect::<Vec<_>>();
         assert_eq!(levels(3, 3), [(2, 9, 4), (3, 27, 4), (4, 81, 4), (5, 243, 4)]);
         assert_eq!(levels(4, 2).last(), Some(&(8, 256, 6)));
         assert_eq!(levels(3, 17), []);
@@ -977,7 +992,7 @@ mod tests {
         let ends = |i: i64| num_rational::BigRational::from_integer(i64::from(i == 0 || i == 4000).into());
         let long = Mask::new(2, -2000, (0..4001).map(ends).collect()).unwrap();
         assert_eq!(long.coefficients().len(), 4001);
-        assert!(Refiner::from_mask(&long).composites.is_empty());
+        assert!(Refiner::from_mask(&long).composites().is_empty());
         // Level by level and in one pass: the same points to rounding, the original ones exactly.
         let pts: Vec<f64> = (0..40).map(|i| (f64::from(i) * 0.7).sin()).collect();
         let fast = refiner(3, 3).refine_closed(&pts, 2, 6).unwrap();
