@@ -2,7 +2,8 @@
 //!
 //! ```text
 //! asub mask    --points N --arity A                     exact mask, support and symbol as JSON
-//! asub refine  --points N --arity A --levels L [--open] CSV points on stdin -> CSV on stdout
+//! asub refine  --points N --arity A --levels L [--open] [--budget P] [--level-by-level]
+//!                                                       CSV points on stdin -> CSV on stdout
 //! asub analyze --points N --arity A                     analysis and smoothness as JSON
 //! asub analyze --arity A --mask "p_K,p_K+1,..." [--first K]   the same for a user mask
 //! asub table                                            the smoothness table (Markdown)
@@ -12,7 +13,8 @@
 //! as integers, fractions or decimals; `--first` is the index of the first one (default centred:
 //! `K = -floor((len - 1)/2)`).
 //!
-//! Bad input: exit status 2, one line on stderr, nothing on stdout.
+//! A flag a command does not take is refused, not ignored. Bad input: exit status 2, one line
+//! on stderr, nothing on stdout.
 
 use asub::{Mask, Refiner, Scheme, Symbol, Topology};
 use serde_json::json;
@@ -41,6 +43,10 @@ struct Args {
     open: bool,
     mask: Option<String>,
     first: Option<i64>,
+    /// `--help` anywhere after the command.
+    help: bool,
+    /// The flags given, by long name, for the check that the command takes them.
+    given: Vec<&'static str>,
 }
 
 fn parse_number<T: std::str::FromStr>(flag: &str, value: std::ffi::OsString) -> Result<T, Failure> {
@@ -52,7 +58,19 @@ fn parse_args(parser: &mut lexopt::Parser) -> Result<Args, Failure> {
     use lexopt::prelude::*;
     let mut args = Args::default();
     while let Some(arg) = parser.next()? {
+        let name = match &arg {
+            Long(name) => ["points", "arity", "levels", "budget", "open", "level-by-level", "mask", "first", "closed"]
+                .into_iter()
+                .find(|known| known == name),
+            Short('n') => Some("points"),
+            Short('a') => Some("arity"),
+            Short('l') => Some("levels"),
+            Short('m') => Some("mask"),
+            _ => None,
+        };
+        args.given.extend(name);
         match arg {
+            Long("help") | Short('h') => args.help = true,
             Long("points") | Short('n') => args.points = Some(parse_number("--points", parser.value()?)?),
             Long("arity") | Short('a') => args.arity = Some(parse_number("--arity", parser.value()?)?),
             Long("levels") | Short('l') => args.levels = Some(parse_number("--levels", parser.value()?)?),
@@ -229,26 +247,44 @@ fn refine_csv(args: &Args, input: impl Read) -> Result<String, Failure> {
     Ok(text)
 }
 
-fn run() -> Result<String, Failure> {
-    let mut parser = lexopt::Parser::from_env();
+/// Refuses a flag that `command` does not take (rather than ignoring it).
+fn check_flags(command: &str, args: &Args) -> Result<(), Failure> {
+    let takes: &[&str] = match command {
+        "mask" => &["points", "arity"],
+        "refine" => &["points", "arity", "levels", "budget", "open", "closed", "level-by-level"],
+        "analyze" => &["points", "arity", "mask", "first"],
+        _ => &[],
+    };
+    match args.given.iter().find(|flag| !takes.contains(flag)) {
+        Some(flag) => Err(Failure(format!("asub {command} does not take --{flag}; {USAGE}"))),
+        None => Ok(()),
+    }
+}
+
+fn run(mut parser: lexopt::Parser, input: impl Read) -> Result<String, Failure> {
     let command = match parser.next()? {
         Some(lexopt::Arg::Value(v)) => v.to_string_lossy().into_owned(),
         Some(lexopt::Arg::Long("help")) | Some(lexopt::Arg::Short('h')) => return Ok(format!("{USAGE}\n")),
         _ => return Err(Failure(USAGE.into())),
     };
     let args = parse_args(&mut parser)?;
+    if args.help || command == "help" {
+        return Ok(format!("{USAGE}\n"));
+    }
+    if ["mask", "refine", "analyze", "table"].contains(&command.as_str()) {
+        check_flags(&command, &args)?;
+    }
     match command.as_str() {
         "mask" => mask_json(&args).map(|s| s + "\n"),
-        "refine" => refine_csv(&args, io::stdin().lock()),
+        "refine" => refine_csv(&args, input),
         "analyze" => analyze_json(&args).map(|s| s + "\n"),
         "table" => table(),
-        "help" => Ok(format!("{USAGE}\n")),
         other => Err(Failure(format!("unknown command {other:?}; {USAGE}"))),
     }
 }
 
 fn main() -> ExitCode {
-    match run() {
+    match run(lexopt::Parser::from_env(), io::stdin().lock()) {
         Ok(text) => {
             let mut stdout = io::stdout().lock();
             if stdout.write_all(text.as_bytes()).and_then(|_| stdout.flush()).is_err() {
@@ -260,5 +296,57 @@ fn main() -> ExitCode {
             eprintln!("asub: {}", message.replace('\n', " "));
             ExitCode::from(2)
         }
+    }
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+
+    fn cli(args: &[&str], input: &str) -> Result<String, String> {
+        run(lexopt::Parser::from_args(args), input.as_bytes()).map_err(|Failure(e)| e)
+    }
+
+    const SQUARE: &str = "0,0\n1,0\n1,1\n0,1\n";
+
+    #[test]
+    fn flags_a_command_does_not_take_are_refused() {
+        for (args, flag) in [
+            (&["mask", "-n", "3", "-a", "3", "--open"][..], "--open"),
+            (&["mask", "-n", "3", "-a", "3", "--level-by-level"], "--level-by-level"),
+            (&["analyze", "-n", "3", "-a", "3", "--levels", "2"], "--levels"),
+            (&["table", "--points", "3"], "--points"),
+            (&["refine", "-n", "3", "-a", "3", "-l", "1", "--first", "0"], "--first"),
+        ] {
+            let e = cli(args, SQUARE).unwrap_err();
+            assert!(e.starts_with(&format!("asub {} does not take {flag};", args[0])), "{e}");
+        }
+        assert!(cli(
+            &["refine", "-n", "3", "-a", "3", "-l", "2", "--open", "--budget", "100", "--level-by-level"],
+            SQUARE
+        )
+        .is_ok());
+        assert!(cli(&["mask", "--points", "3", "--arity", "3"], "").is_ok());
+    }
+
+    #[test]
+    fn help_after_a_command_prints_the_usage() {
+        for args in [&["refine", "--help"][..], &["mask", "-h"], &["help"], &["--help"]] {
+            assert!(cli(args, "").unwrap().starts_with("usage: asub mask"), "{args:?}");
+        }
+    }
+
+    #[test]
+    fn level_by_level_rounds_differently_but_agrees() {
+        let fast = cli(&["refine", "-n", "3", "-a", "3", "-l", "2"], SQUARE).unwrap();
+        let slow = cli(&["refine", "-n", "3", "-a", "3", "-l", "2", "--level-by-level"], SQUARE).unwrap();
+        let numbers = |t: &str| {
+            t.split(['\n', ',']).filter(|x| !x.is_empty()).map(|x| x.parse::<f64>().unwrap()).collect::<Vec<_>>()
+        };
+        let (f, s) = (numbers(&fast), numbers(&slow));
+        assert_eq!(f.len(), 36 * 2);
+        assert!(f.iter().zip(&s).all(|(x, y)| (x - y).abs() < 1e-15));
+        // 1/9 of the unit square's edge, rounded once by the composite pass.
+        assert_eq!(f[4], 1.0 / 9.0);
     }
 }
