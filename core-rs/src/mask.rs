@@ -17,6 +17,10 @@ use num_traits::{One, Signed, Zero};
 
 /// Largest number of coefficients accepted in a user mask.
 pub const MAX_MASK_LEN: usize = 20_000;
+/// Largest size, in bits, of the integers (scaled numerators and common denominator, times the
+/// number of levels) that [`Mask::iterated`] multiplies: the paper's masks need at most a few
+/// hundred; a mask of 99-digit fractions would need tens of thousands and seconds of work.
+pub const MAX_ITERATED_BITS: u64 = 4096;
 
 /// A finitely supported mask `p_first, ..., p_last` with arity `a`, exact.
 ///
@@ -152,7 +156,8 @@ impl Mask {
     /// over integers (coefficients times their common denominator), so it is exact and needs no
     /// gcd per term. Its length is `(len - 1)(a^L - 1)/(a - 1) + 1`.
     ///
-    /// Errors when `a^L` exceeds `MAX_ARITY` or the length exceeds [`MAX_MASK_LEN`].
+    /// Errors when `levels` is 0, `a^L` exceeds `MAX_ARITY`, the length exceeds
+    /// [`MAX_MASK_LEN`], or the integers would pass [`MAX_ITERATED_BITS`] (which bounds the cost).
     pub fn iterated(&self, levels: u32) -> Result<Mask> {
         let too_large = |what: String| Error::OutOfRange { what: "iterated mask", detail: what };
         let arity = self
@@ -169,6 +174,10 @@ impl Mask {
         let denominator = self.coefficients.iter().fold(BigInt::one(), |d, c| num_integer::Integer::lcm(&d, c.denom()));
         let numerators: Vec<BigInt> =
             self.coefficients.iter().map(|c| c.numer() * (&denominator / c.denom())).collect();
+        let bits = numerators.iter().map(BigInt::bits).chain([denominator.bits()]).max().unwrap_or(0);
+        if bits.saturating_mul(u64::from(levels)) > MAX_ITERATED_BITS {
+            return Err(too_large(format!("{levels} levels of integers of {bits} bits pass {MAX_ITERATED_BITS} bits")));
+        }
         let a = i64::from(self.arity);
         // Q_1 = P; Q_{l+1}(z) = P(z) Q_l(z^a): coefficient u + a v gets p_u q_v.
         let (mut first, mut product, mut scale) = (self.first, numerators.clone(), denominator.clone());
@@ -256,6 +265,15 @@ mod tests {
         }
         assert!(mask(3, 3).iterated(7).is_err(), "3^7 is past the largest arity");
         assert!(mask(3, 3).iterated(0).is_err());
+        // Integers too large to multiply quickly are refused, not worked through.
+        // x, 2 - 2x, x with x = 1/(10^700 + 1): 2326-bit denominators.
+        let x = BigRational::new(BigInt::one(), BigInt::from(10).pow(700) + 1);
+        let two = BigRational::from_integer(2.into());
+        let huge = vec![x.clone(), &two - &x * &two, x];
+        let m = Mask::new(2, -1, huge).unwrap();
+        assert!(m.iterated(1).is_ok());
+        let e = m.iterated(2).unwrap_err().to_string();
+        assert!(e.contains("bits"), "{e}");
     }
 
     #[test]

@@ -357,14 +357,13 @@ impl Refiner {
         if levels < 2 {
             return None;
         }
-        let c = self.composites().iter().rev().find(|c| c.levels <= levels)?;
-        match topology {
-            Topology::Closed => Some(c),
+        // The most levels first; a short open polyline may only have room for fewer.
+        self.composites().iter().rev().filter(|c| c.levels <= levels).find(|c| match topology {
+            Topology::Closed => true,
             Topology::Open => {
-                let m = self.output_count(n, levels - c.levels, topology)?;
-                (m > 2 * c.open_sub as u128).then_some(c)
+                self.output_count(n, levels - c.levels, topology).is_some_and(|m| m > 2 * c.open_sub as u128)
             }
-        }
+        })
     }
 
     /// Refines `levels` times from `src` (`n` points), ping-ponging between `buffers` so that
@@ -608,6 +607,11 @@ fn composites(mask: &Mask, single: &Stencils, points: usize) -> Vec<Composite> {
         }
         let Ok(iterated) = mask.iterated(levels) else { break };
         let stencils = Stencils::from_mask(&iterated);
+        if !stencils.rows.iter().flat_map(|r| &r.weights).all(|w| w.is_finite()) {
+            // Products of huge user coefficients can round to infinity where one level at a
+            // time stays finite (and cancels): keep to the levels that round.
+            break;
+        }
         let lo = stencils.min_offset();
         let width = (stencils.max_offset() - lo + 1) as usize;
         if width > MAX_COMPOSITE_WIDTH {
@@ -993,6 +997,19 @@ mod tests {
         let long = Mask::new(2, -2000, (0..4001).map(ends).collect()).unwrap();
         assert_eq!(long.coefficients().len(), 4001);
         assert!(Refiner::from_mask(&long).composites().is_empty());
+        // Weights that would round to infinity (10^400) are not used: one level at a time stays finite.
+        let big = num_bigint::BigInt::from(10).pow(200);
+        let wild =
+            Mask::new(2, -1, vec![big.clone().into(), num_bigint::BigInt::from(2).into(), (-big).into()]).unwrap();
+        let r = Refiner::from_mask(&wild);
+        assert!(r.composites().is_empty());
+        assert!(r.refine_closed(&[0.0, 1e-300, 0.0, 0.0], 1, 2).unwrap().iter().all(|v| v.is_finite()));
+        // A short open polyline takes the largest composite that leaves room for its ends.
+        let r = refiner(4, 2);
+        let k = r.composite_for(6, 8, Topology::Open).map(|c| c.levels);
+        assert!(matches!(k, Some(2..=7)), "{k:?}");
+        assert_eq!(r.composite_for(1000, 8, Topology::Open).map(|c| c.levels), Some(8));
+
         // Level by level and in one pass: the same points to rounding, the original ones exactly.
         let pts: Vec<f64> = (0..40).map(|i| (f64::from(i) * 0.7).sin()).collect();
         let fast = refiner(3, 3).refine_closed(&pts, 2, 6).unwrap();
@@ -1203,8 +1220,10 @@ mod tests {
             let y = fast.refine(pts, dim, levels, topology).unwrap();
             let z = slow.refine(pts, dim, levels, topology).unwrap();
             prop_assert_eq!(y.len(), z.len());
+            // Rounding differs by a few ulps of the largest coordinate (1e3); end rules taken for
+            // interior ones would differ by far more.
             for (i, (p, q)) in y.iter().zip(&z).enumerate() {
-                prop_assert!((p - q).abs() <= 1e-9, "point {} coordinate {}: {} vs {}", i / dim, i % dim, p, q);
+                prop_assert!((p - q).abs() <= 1e-10, "point {} coordinate {}: {} vs {}", i / dim, i % dim, p, q);
             }
         }
 
