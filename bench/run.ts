@@ -1,7 +1,7 @@
 // `npm run bench`: one table, one run, one machine. For each case: output points per second of
 // the wasm core (from Node), the native core (cargo bench), a plain TypeScript kernel, the
 // @thi.ng/geom-subdiv-curve library (binary 4-point only) and a Float64Array copy of the
-// output's size (the bandwidth limit), medians of several runs after a warm-up. The wasm, TS and
+// output's size (the bandwidth reference), medians of several runs after a warm-up. The wasm, TS and
 // copy contenders take turns run by run (see timeTogether); the native figures are the mean of a
 // run before and one after them.
 import { readFileSync } from 'node:fs';

@@ -1,7 +1,10 @@
 // The levels of a refinement as the pictures need them. Every level is drawn, but the top one
-// holds most of the points (a - 1 of every a), so it is made straight from the lowest level in
-// one call: the core then does its last levels in one composite pass, about twice as fast, and
-// its points agree with one level at a time to rounding (the original points exactly).
+// holds most of the points (a - 1 of every a), so it is made in one call from the highest level
+// already there (level 0 for a new shape, as when a point is dragged): the core then does those
+// levels in one composite pass. For a new shape the whole picture is made about 1.3-1.5x faster
+// than one level at a time. Its points agree with one level at a time to rounding (the original
+// points exactly), so a picture made from a cached level may differ from a fresh one in the
+// last bits.
 
 /** What refines: the wasm `Scheme`, or a stand-in in tests. */
 export interface LevelRefiner {
@@ -10,7 +13,7 @@ export interface LevelRefiner {
 
 /**
  * Extends `levels` (level 0 first, each a flat array of `dim`-coordinate points) up to level
- * `top`: the ones below `top` one level at a time, level `top` from the lowest given level.
+ * `top`: the ones below `top` one level at a time, level `top` from the highest level given.
  * Pushes as it goes, so when the core refuses a level (its point budget) the levels below stay.
  */
 export function pushLevels(scheme: LevelRefiner, levels: Float64Array[], dim: number, top: number, closed: boolean): void {
