@@ -578,6 +578,9 @@ struct Composite {
     /// `a^K` rows of `width` weights, each in both lanes of an `f64x2`, so that a tap on a
     /// pair of coordinates is one vector multiply and one add (SSE2 natively, simd128 in wasm).
     lanes: Vec<f64x2>,
+    /// The rows two by two, `(w_{2j}[t], w_{2j+1}[t])`, for the last coordinate of odd
+    /// dimensions: one vector tap makes that coordinate of two new points.
+    pairs: Vec<f64x2>,
     /// Coarse intervals at the left and right ends of an open polyline that the one-sided end
     /// rules reach within `K` levels; they are refined level by level.
     open_ends: [usize; 2],
@@ -617,14 +620,19 @@ fn composites(mask: &Mask, single: &Stencils, points: usize) -> Vec<Composite> {
         if width > MAX_COMPOSITE_WIDTH {
             break;
         }
-        let mut lanes = vec![f64x2::ZERO; stencils.arity * width];
-        for (r, row) in stencils.rows.iter().enumerate() {
-            for (t, &w) in row.weights.iter().enumerate() {
-                lanes[r * width + (row.offset - lo) as usize + t] = f64x2::splat(w);
-            }
+        let mut padded = vec![0.0; stencils.arity * width];
+        // Empty rows (residues without taps) stay zero; their offset means nothing.
+        for (r, row) in stencils.rows.iter().enumerate().filter(|(_, row)| !row.weights.is_empty()) {
+            let start = r * width + (row.offset - lo) as usize;
+            padded[start..start + row.weights.len()].copy_from_slice(&row.weights);
         }
+        let lanes = padded.iter().map(|&w| f64x2::splat(w)).collect();
+        let pairs = padded
+            .chunks(2 * width)
+            .flat_map(|two| (0..width).map(move |t| f64x2::new([two[t], two.get(width + t).copied().unwrap_or(0.0)])))
+            .collect();
         let (open_ends, open_sub) = open_margins(single, levels, lo, width, points);
-        out.push(Composite { levels, stencils, lo, width, lanes, open_ends, open_sub });
+        out.push(Composite { levels, stencils, lo, width, lanes, pairs, open_ends, open_sub });
     }
     out
 }
@@ -656,9 +664,10 @@ fn open_margins(single: &Stencils, levels: u32, lo: i64, width: usize, points: u
 
 /// Writes the `a^K` new points of each coarse `k` in `ks` with a composite rule.
 fn interior_composite<const D: usize>(c: &Composite, src: &[f64], dst: &mut [f64], ks: std::ops::Range<usize>) {
-    // H = ceil(D / 2) vector lanes hold a point.
+    // H = floor(D / 2) vectors hold pairs of coordinates; an odd last one goes two points at a time.
     match D {
-        1 | 2 => interior_composite_lanes::<D, 1>(c, src, dst, ks),
+        1 => interior_composite_lanes::<D, 0>(c, src, dst, ks),
+        2 | 3 => interior_composite_lanes::<D, 1>(c, src, dst, ks),
         _ => interior_composite_lanes::<D, 2>(c, src, dst, ks),
     }
 }
@@ -691,6 +700,9 @@ fn interior_composite_lanes<const D: usize, const H: usize>(
 /// Explicit `f64x2` lanes (the `wide` crate: SSE2 natively, simd128 in wasm) rather than
 /// auto-vectorisation: left to itself LLVM vectorises across consecutive new points, which
 /// needs shuffles of the window for every point and ran slower than one level at a time.
+/// Coordinates go two at a time (`H` vectors per point); the last one of an odd dimension goes
+/// two new points at a time, in a second pass over the block (still in L1), so that no lane
+/// idles and the window of either pass fits in the registers.
 fn interior_block<const D: usize, const H: usize, const W: usize>(
     c: &Composite,
     src: &[f64],
@@ -706,19 +718,29 @@ fn interior_block<const D: usize, const H: usize, const W: usize>(
     for (block, k) in out.chunks_exact_mut(rows * D).zip(ks) {
         let first = (k as i64 + c.lo) as usize;
         let points = &src[first * D..(first + W) * D];
-        // Odd D: the last lane pairs the last coordinate with a zero.
-        let window: [[f64x2; H]; W] = std::array::from_fn(|t| {
-            let p = &points[t * D..(t + 1) * D];
-            std::array::from_fn(|h| f64x2::new([p[2 * h], if 2 * h + 1 < D { p[2 * h + 1] } else { 0.0 }]))
-        });
-        for (new, weights) in block.chunks_exact_mut(D).zip(c.lanes.chunks_exact(W)) {
-            let weights: &[f64x2; W] = weights.try_into().expect("W taps");
-            let sum = dot_split::<H, W>(weights, &window);
-            for (h, lane) in sum.iter().enumerate() {
-                let [x, y] = lane.to_array();
-                new[2 * h] = x;
-                if 2 * h + 1 < D {
+        if H > 0 {
+            let window: [[f64x2; H]; W] = std::array::from_fn(|t| {
+                std::array::from_fn(|h| f64x2::new([points[t * D + 2 * h], points[t * D + 2 * h + 1]]))
+            });
+            for (new, weights) in block.chunks_exact_mut(D).zip(c.lanes.chunks_exact(W)) {
+                let weights: &[f64x2; W] = weights.try_into().expect("W taps");
+                for (h, lane) in dot_split::<H, W>(weights, &window).iter().enumerate() {
+                    let [x, y] = lane.to_array();
+                    new[2 * h] = x;
                     new[2 * h + 1] = y;
+                }
+            }
+        }
+        if D % 2 == 1 {
+            let last: [[f64x2; 1]; W] = std::array::from_fn(|t| [f64x2::splat(points[t * D + D - 1])]);
+            // The last chunk holds one point when a^K is odd.
+            for (two, weights) in block.chunks_mut(2 * D).zip(c.pairs.chunks_exact(W)) {
+                let weights: &[f64x2; W] = weights.try_into().expect("W taps");
+                let [sum] = dot_split::<1, W>(weights, &last);
+                let [a, b] = sum.to_array();
+                two[D - 1] = a;
+                if two.len() == 2 * D {
+                    two[2 * D - 1] = b;
                 }
             }
         }
