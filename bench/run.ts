@@ -1,11 +1,11 @@
 // `npm run bench`: one table, one run, one machine. For each case: output points per second of
 // the wasm core (from Node), the native core (cargo bench), a plain TypeScript kernel, the
 // @thi.ng/geom-subdiv-curve library (binary 4-point only) and a Float64Array copy of the
-// output's size (the bandwidth reference), medians of several runs after a warm-up. The wasm, TS and
-// copy contenders take turns run by run (see timeTogether); the native figures are the mean of a
-// run before and one after them.
+// output's size (the bandwidth reference), medians of several runs after a warm-up. All but
+// @thi.ng take turns run by run (see timeTogether), the native core in a process of its own.
 import { readFileSync } from 'node:fs';
-import { execFileSync } from 'node:child_process';
+import { execFileSync, spawn } from 'node:child_process';
+import { createInterface } from 'node:readline';
 import { cpus } from 'node:os';
 import { initSync, Scheme } from '../core-rs/pkg/asub.js';
 import { subdivide, SUBDIV_DLG } from '@thi.ng/geom-subdiv-curve';
@@ -40,24 +40,26 @@ function median(xs: number[]): number {
 }
 
 /** Median seconds of `runs` calls after two warm-up calls. */
-function time(fn: () => unknown, runs = RUNS): number {
-  return timeTogether({ fn }, runs).fn;
+async function time(fn: () => unknown, runs = RUNS): Promise<number> {
+  return (await timeTogether({ fn }, runs)).fn;
 }
 
 /**
  * Median seconds of each contender over `runs` rounds, after two warm-up rounds; every round
  * times each contender once, in turn. The machine's speed drifts (a shared VM runs twice as fast
  * at some minutes as at others), and taking turns lets the drift hit every contender alike, so
- * that the ratios hold even when the absolute figures move.
+ * that the ratios hold even when the absolute figures move. A contender that returns a promise
+ * (the native core, in a process of its own) times itself and resolves to its seconds.
  */
-function timeTogether<K extends string>(contenders: Record<K, () => unknown>, runs = RUNS): Record<K, number> {
+async function timeTogether<K extends string>(contenders: Record<K, () => unknown>, runs = RUNS): Promise<Record<K, number>> {
   const names = Object.keys(contenders) as K[];
   const times = Object.fromEntries(names.map((k) => [k, [] as number[]])) as Record<K, number[]>;
   for (let round = 0; round < runs + 2; round++) {
     for (const k of names) {
       const t0 = performance.now();
-      contenders[k]();
-      if (round >= 2) times[k].push((performance.now() - t0) / 1000);
+      const result = contenders[k]();
+      const seconds = result instanceof Promise ? ((await result) as number) : (performance.now() - t0) / 1000;
+      if (round >= 2) times[k].push(seconds);
     }
   }
   return Object.fromEntries(names.map((k) => [k, median(times[k])])) as Record<K, number>;
@@ -72,29 +74,52 @@ function polygon(n: number, dim: number): Float64Array {
   return out;
 }
 
-function nativeRates(): Map<string, number> {
-  const specs = CASES.map((c) => `${c.points},${c.arity},${c.dim},${c.n},${c.levels},${c.closed ? 'closed' : 'open'}`);
-  const text = execFileSync('cargo', ['bench', '-q', '-p', 'asub', '--bench', 'refine', '--', ...specs], {
+/** The native bench binary (`cargo bench --no-run` builds it and names it). */
+function nativeBench(): string {
+  const text = execFileSync('cargo', ['bench', '-q', '-p', 'asub', '--bench', 'refine', '--no-run', '--message-format=json'], {
     encoding: 'utf8',
     stdio: ['ignore', 'pipe', 'inherit'],
   });
-  const rates = new Map<string, number>();
-  for (const line of text.split('\n').filter((l) => l.startsWith('{'))) {
-    const row = JSON.parse(line);
-    rates.set(row.case, row.points_per_second);
-  }
-  return specs.length === rates.size ? new Map(CASES.map((c, i) => [c.label, rates.get(specs[i])!])) : rates;
+  const exe = text
+    .split('\n')
+    .filter((l) => l.startsWith('{'))
+    .map((l) => JSON.parse(l) as { executable?: string | null })
+    .map((m) => m.executable)
+    .filter((e): e is string => typeof e === 'string')
+    .pop();
+  if (!exe) throw new Error('cargo bench --no-run named no executable');
+  return exe;
+}
+
+/**
+ * The native core in one process of its own (`--serve`), started once: each call sends a case
+ * and resolves to the seconds of one run of it (the first call of a case warms it up first).
+ */
+function nativeServer(exe: string): { seconds(c: Case): Promise<number>; close(): void } {
+  const child = spawn(exe, ['--serve'], { stdio: ['pipe', 'pipe', 'inherit'] });
+  const waiting: ((line: string) => void)[] = [];
+  createInterface({ input: child.stdout }).on('line', (line) => waiting.shift()?.(line));
+  return {
+    seconds(c) {
+      const spec = `${c.points},${c.arity},${c.dim},${c.n},${c.levels},${c.closed ? 'closed' : 'open'}`;
+      return new Promise((resolve) => {
+        waiting.push((line) => resolve((JSON.parse(line) as { seconds: number }).seconds));
+        child.stdin.write(`${spec}\n`);
+      });
+    },
+    close: () => child.stdin.end(),
+  };
 }
 
 const fmt = (x: number) => (x >= 1e6 ? `${(x / 1e6).toFixed(1)}M` : x >= 1e3 ? `${(x / 1e3).toFixed(1)}k` : x.toFixed(0));
 const ratio = (x: number) => (Number.isFinite(x) ? `${x.toFixed(2)}x` : '-');
 
 console.log(`asub refinement benchmark: ${cpus().length} cores (${cpus()[0]?.model ?? 'unknown cpu'}), Node ${process.version}, median of ${RUNS} runs after 2 warm-ups, contenders taking turns`);
-console.log('building and running the native benchmark (cargo bench), before and after the rest...');
-const nativeBefore = nativeRates();
+console.log('building the native benchmark (cargo bench --no-run)...');
+const native = nativeServer(nativeBench());
 
 const rows: string[][] = [];
-const measured: { c: Case; outPoints: number; wasmRate: number; levelRate: number; wasmCopyRate: number; tsRate: number; thingRate: number; copyRate: number; diff: string }[] = [];
+const measured: { c: Case; outPoints: number; wasmRate: number; levelRate: number; wasmCopyRate: number; nativeRate: number; tsRate: number; thingRate: number; copyRate: number; diff: string }[] = [];
 for (const c of CASES) {
   const scheme = new Scheme(c.points, c.arity);
   scheme.setBudget(1e9);
@@ -126,15 +151,16 @@ for (const c of CASES) {
 
   const src = new Float64Array(outPoints * c.dim).fill(1.5);
   const dst = new Float64Array(outPoints * c.dim);
-  const t = timeTogether({
+  const t = await timeTogether({
     wasm: () => scheme.refineInWorkspace(coords, c.dim, c.levels, c.closed),
     level: () => oneLevel.refineInWorkspace(coords, c.dim, c.levels, c.closed),
     // With one copy into a fresh Float64Array (what `refine` returns).
     wasmCopy: () => scheme.refine(coords, c.dim, c.levels, c.closed),
     ts: () => ts.refine(coords, c.dim, c.levels, c.closed),
     copy: () => dst.set(src),
+    native: () => native.seconds(c),
   });
-  const [wasmRate, levelRate, wasmCopyRate, tsRate, copyRate] = [t.wasm, t.level, t.wasmCopy, t.ts, t.copy].map((x) => outPoints / x);
+  const [wasmRate, levelRate, wasmCopyRate, tsRate, copyRate, nativeRate] = [t.wasm, t.level, t.wasmCopy, t.ts, t.copy, t.native].map((x) => outPoints / x);
   oneLevel.free();
 
   let thingRate = NaN;
@@ -143,18 +169,16 @@ for (const c of CASES) {
     for (let i = 0; i < c.n; i++) pts.push(Array.from(coords.subarray(i * c.dim, (i + 1) * c.dim)));
     const kernels = Array.from({ length: c.levels }, () => SUBDIV_DLG);
     // Over 300x slower: taking turns with it would take minutes, and its ratio has the margin.
-    thingRate = outPoints / time(() => subdivide(pts, kernels, true), 3);
+    thingRate = outPoints / (await time(() => subdivide(pts, kernels, true), 3));
   }
 
-  measured.push({ c, outPoints, wasmRate, levelRate, wasmCopyRate, tsRate, thingRate, copyRate, diff: `${compositeDiff.toExponential(1)} / ${levelDiff === 0 ? '0' : levelDiff.toExponential(1)}` });
+  measured.push({ c, outPoints, wasmRate, levelRate, wasmCopyRate, nativeRate, tsRate, thingRate, copyRate, diff: `${compositeDiff.toExponential(1)} / ${levelDiff === 0 ? '0' : levelDiff.toExponential(1)}` });
   scheme.free();
 }
 
-// Native rates: the mean of the runs before and after, to even out the machine's drift.
-const nativeAfter = nativeRates();
+native.close();
 for (const m of measured) {
-  const { c, outPoints, wasmRate, levelRate, wasmCopyRate, tsRate, thingRate, copyRate, diff } = m;
-  const nativeRate = ((nativeBefore.get(c.label) ?? NaN) + (nativeAfter.get(c.label) ?? NaN)) / 2;
+  const { c, outPoints, wasmRate, levelRate, wasmCopyRate, nativeRate, tsRate, thingRate, copyRate, diff } = m;
   rows.push([
     c.label,
     fmt(outPoints),
@@ -182,14 +206,14 @@ console.log(`|${widths.map((w) => '-'.repeat(w + 2)).join('|')}|`);
 for (const r of rows) console.log(line(r));
 
 // Mask generation at a large arity.
-const maskSeconds = time(() => new Scheme(5, 101).free());
+const maskSeconds = await time(() => new Scheme(5, 101).free());
 console.log(`\nmask generation, N = 5, a = 101 (exact rationals, wasm): ${(maskSeconds * 1e3).toFixed(2)} ms`);
 
 // Smoothness analysis (certified Hölder bounds, Sobolev exponent), one scheme at a time in wasm,
 // and the whole README table natively.
 const analysed: string[] = [];
 for (const [points, arity] of [[3, 3], [5, 3], [4, 2], [6, 2], [5, 25], [6, 12]]) {
-  const seconds = time(() => {
+  const seconds = await time(() => {
     const s = new Scheme(points, arity);
     s.analyze();
     s.free();
