@@ -1197,34 +1197,12 @@ mod tests {
     proptest! {
         #![proptest_config(ProptestConfig::with_cases(200))]
 
-        /// Old points survive every level bit for bit, for every scheme, dimension and topology.
+        /// Old points survive every level bit for bit, for every scheme, dimension and topology,
+        /// in one composite pass and level by level alike; and the two compute the same points
+        /// to rounding, at both ends of open polylines too (random points: an end rule taken for
+        /// the interior one would be off by far more than rounding).
         #[test]
-        fn interpolation_is_exact(
-            n_pts in prop::sample::select(vec![2u32, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]),
-            a in 2u32..9,
-            dim in 1usize..=4,
-            count in 3usize..12,
-            levels in 0u32..3,
-            closed in any::<bool>(),
-            seed in prop::collection::vec(-1e3f64..1e3, 48),
-        ) {
-            let Ok(s) = Scheme::new(n_pts, a) else { return Ok(()) };
-            let r = Refiner::new(&s);
-            let pts = &seed[..count * dim];
-            let topology = if closed { Topology::Closed } else { Topology::Open };
-            let out = r.refine(pts, dim, levels, topology).unwrap();
-            let step = (a as usize).pow(levels);
-            prop_assert_eq!(out.len() / dim, r.output_count(count, levels, topology).unwrap() as usize);
-            for i in 0..count {
-                prop_assert_eq!(&out[i * step * dim..(i * step + 1) * dim], &pts[i * dim..(i + 1) * dim]);
-            }
-        }
-
-        /// The composite passes compute the same points as one level at a time, to rounding,
-        /// at both ends of open polylines too (random points: an end rule taken for the
-        /// interior one would be off by far more than rounding).
-        #[test]
-        fn composite_levels_agree_with_level_by_level(
+        fn interpolation_is_exact_and_composite_agrees_with_level_by_level(
             n_pts in prop::sample::select(vec![2u32, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12]),
             a in 2u32..9,
             dim in 1usize..=4,
@@ -1241,7 +1219,14 @@ mod tests {
             let topology = if closed { Topology::Closed } else { Topology::Open };
             let y = fast.refine(pts, dim, levels, topology).unwrap();
             let z = slow.refine(pts, dim, levels, topology).unwrap();
+            prop_assert_eq!(y.len() / dim, fast.output_count(count, levels, topology).unwrap() as usize);
             prop_assert_eq!(y.len(), z.len());
+            let step = (a as usize).pow(levels);
+            for out in [&y, &z] {
+                for i in 0..count {
+                    prop_assert_eq!(&out[i * step * dim..(i * step + 1) * dim], &pts[i * dim..(i + 1) * dim]);
+                }
+            }
             // Rounding differs by a few ulps of the largest coordinate (1e3); end rules taken for
             // interior ones would differ by far more.
             for (i, (p, q)) in y.iter().zip(&z).enumerate() {
