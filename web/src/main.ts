@@ -5,6 +5,7 @@ import './analysis/analysis.css';
 import { mountAnalysisPanel } from './analysis';
 import { copyLink } from './app/copy-link';
 import { linkOf as fullLink, plainLink, readLink } from './app/link';
+import { afterNextFrame, nextTask } from './app/tasks';
 import { urlSync } from './app/url-sync';
 import { viewSwitcher } from './app/view-switcher';
 import { mountEmbedChrome, SharePanel, showLocks } from './classroom';
@@ -28,6 +29,34 @@ const linkOf = (s: AppState): string | Promise<string> => {
   return location.hash.startsWith('#z=') ? plain : `${plain}${location.hash}`;
 };
 
+/** The body's marks for the CSS: an embedded page, and which view is shown. */
+function markPage(s: AppState): void {
+  document.body.classList.toggle('embed', s.embed);
+  document.body.dataset.view = s.view;
+}
+
+/** The views in `container` behind the header's switcher; the 2D playground, built when first shown, comes first. */
+function mountViews(
+  container: HTMLElement,
+  store: Store,
+  actions: PlaneActions,
+): { show(s: AppState): void; onKey(e: KeyboardEvent): void } {
+  let playground: Playground | null = null;
+  const buildPlayground = (): Playground => {
+    const built = new Playground(store, actions);
+    container.prepend(built.el);
+    playground = built;
+    return built;
+  };
+  const header = document.getElementById('view-switcher') as HTMLElement;
+  const switcher = viewSwitcher(header, container, { store, actions }, new Map([['2d', buildPlayground]]));
+  return {
+    show: (s) => switcher.show(s.view, s.lock.includes('view')),
+    // The undo / redo / Delete shortcuts belong to the 2D playground (it ignores them when hidden).
+    onKey: (e) => playground?.onGlobalKey(e),
+  };
+}
+
 async function main(): Promise<void> {
   const app = document.getElementById('app') as HTMLElement;
   if (!(await loadCoreOrExplain(app, loadCore))) return;
@@ -47,19 +76,11 @@ async function main(): Promise<void> {
   const design = h('div', { id: 'design-panel' });
   app.replaceChildren(h('div', { class: 'layout' }, h('div', { class: 'main-column' }, notices, views), side));
 
-  const playground = new Playground(store, actions);
-  views.append(playground.el);
-  const switcher = viewSwitcher(
-    document.getElementById('view-switcher') as HTMLElement,
-    views,
-    { store, actions },
-    new Map([['2d', playground]]),
-  );
+  const shown = mountViews(views, store, actions);
   const panel = new Panel(actions);
   const exportPanel = new ExportPanel(() => store.get());
   side.append(panel.el, exportPanel.el, analysis, design);
   mountAnalysisPanel(analysis, store, actions);
-  mountDesignPanel(design, store, actions);
 
   const sync = urlSync(
     () => store.get(),
@@ -82,10 +103,11 @@ async function main(): Promise<void> {
   }
 
   const showView = (s: AppState): void => {
-    document.body.classList.toggle('embed', s.embed);
-    document.body.dataset.view = s.view;
-    switcher.show(s.view, s.lock.includes('view'));
+    markPage(s);
+    shown.show(s);
   };
+  // The page's marks are set at once: the layout does not wait for the view.
+  markPage(store.get());
   let lastView = store.get().view;
   store.subscribe((s) => {
     if (s.view !== lastView) {
@@ -99,12 +121,20 @@ async function main(): Promise<void> {
     document.body.classList.toggle('embed', s.embed);
     sync.schedule();
   });
-  showView(store.get());
+  // The rest of the start, a task each (app/tasks.ts): the side panel's contents (the scheme's
+  // table and readouts: 30 ms for a = 1001); the design panel; the shown view, once the shell is
+  // laid out; the link's first write (history.replaceState took 15 ms under load).
+  await nextTask();
   panel.update(store.get());
   exportPanel.update(store.get());
-  void sync.flush();
+  document.addEventListener('keydown', (e) => shown.onKey(e));
 
-  document.addEventListener('keydown', (e) => playground.onGlobalKey(e));
+  await nextTask();
+  mountDesignPanel(design, store, actions);
+  await afterNextFrame();
+  showView(store.get());
+  await nextTask();
+  void sync.flush();
 }
 
 void main();

@@ -1,5 +1,5 @@
 // The header's view buttons and the sections the views live in: each view is built the first time
-// it is shown, and only the shown one is active.
+// it is shown (a link to the 3D view never builds the 2D playground), and only the shown one is active.
 
 import { VIEWS, type ViewName } from '../state/state';
 import type { MountedView, ViewContext } from '../state/view';
@@ -11,16 +11,26 @@ export interface ViewSwitcher {
   show(view: ViewName, viewLocked: boolean): void;
 }
 
+/**
+ * `ownBuilders` build the views that make their own element (and place it); the others come from
+ * views.ts, each in a section of `container`.
+ */
 export function viewSwitcher(
   switcher: HTMLElement,
   container: HTMLElement,
   ctx: ViewContext,
-  built: ReadonlyMap<ViewName, MountedView>,
+  ownBuilders: ReadonlyMap<ViewName, () => MountedView>,
 ): ViewSwitcher {
-  const mounted = new Map(built);
+  const mounted = new Map<ViewName, MountedView>();
   const mount = (name: ViewName): MountedView => {
     const existing = mounted.get(name);
     if (existing) return existing;
+    const own = ownBuilders.get(name);
+    if (own) {
+      const view = own();
+      mounted.set(name, view);
+      return view;
+    }
     const el = h('section', { id: `view-${name}`, class: 'view', 'aria-label': VIEW_LABELS[name] });
     container.append(el);
     const factory = viewFactory(name);

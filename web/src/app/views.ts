@@ -1,5 +1,5 @@
 // The views the shell can show, each built on first use inside its own section. The 2D playground
-// is built at start (it owns the keyboard shortcuts).
+// makes its own element and is built by main.ts (it owns the keyboard shortcuts).
 
 import { mountScalingView } from '../scaling';
 import { mountSpaceApp } from '../space';

@@ -10,9 +10,18 @@ export type PointEdit = (index: number, axis: 0 | 1 | 2, text: string) => void;
 
 const AXIS_NAMES = ['x', 'y', 'z'] as const;
 
+/**
+ * Rows made in one task. A table of hundreds of points is hundreds of text fields to create and lay
+ * out: made at once, they held up the view's first picture, so the rest follow a batch a task.
+ */
+export const ROWS_PER_TASK = 64;
+
 export interface PointTable {
   readonly element: HTMLTableElement;
-  /** Shows `coords`; rows are rebuilt only when the count changes, so focus survives edits. */
+  /**
+   * Shows `coords`; rows are rebuilt only when the count changes, so focus survives edits. The
+   * first ROWS_PER_TASK rows come at once, the others in later tasks (with the latest values).
+   */
   update(coords: ArrayLike<number>): void;
 }
 
@@ -24,43 +33,61 @@ export function createPointTable(onEdit: PointEdit): PointTable {
   const body = document.createElement('tbody');
   element.append(caption, head, body);
   let inputs: HTMLInputElement[] = [];
+  let latest: ArrayLike<number> = [];
+  let timer = 0;
 
-  function rebuild(count: number): void {
-    body.replaceChildren();
-    inputs = [];
-    for (let i = 0; i < count; i++) {
-      const tr = document.createElement('tr');
-      const th = document.createElement('th');
-      th.scope = 'row';
-      th.textContent = String(i);
-      tr.append(th);
-      for (const axis of [0, 1, 2] as const) {
-        const td = document.createElement('td');
-        const input = document.createElement('input');
-        input.type = 'text';
-        input.inputMode = 'decimal';
-        input.size = 8;
-        input.setAttribute('aria-label', `point ${i} ${AXIS_NAMES[axis]}`);
-        input.dataset.point = String(i);
-        input.dataset.axis = AXIS_NAMES[axis];
-        input.addEventListener('change', () => onEdit(i, axis, input.value));
-        td.append(input);
-        tr.append(td);
-        inputs.push(input);
-      }
-      body.append(tr);
+  function addRow(i: number): void {
+    const tr = document.createElement('tr');
+    const th = document.createElement('th');
+    th.scope = 'row';
+    th.textContent = String(i);
+    tr.append(th);
+    for (const axis of [0, 1, 2] as const) {
+      const td = document.createElement('td');
+      const input = document.createElement('input');
+      input.type = 'text';
+      input.inputMode = 'decimal';
+      input.size = 8;
+      input.setAttribute('aria-label', `point ${i} ${AXIS_NAMES[axis]}`);
+      input.dataset.point = String(i);
+      input.dataset.axis = AXIS_NAMES[axis];
+      input.addEventListener('change', () => onEdit(i, axis, input.value));
+      td.append(input);
+      tr.append(td);
+      inputs.push(input);
     }
+    body.append(tr);
+  }
+
+  /** Writes the latest values into the fields from index `from` on. */
+  function fill(from: number): void {
+    for (let k = from; k < inputs.length; k++) {
+      const text = formatCoordinate(latest[k]);
+      if (inputs[k].value !== text) inputs[k].value = text;
+    }
+  }
+
+  /** Adds the next batch of missing rows, and schedules the one after. */
+  function grow(): void {
+    timer = 0;
+    const made = inputs.length / 3;
+    const wanted = latest.length / 3;
+    for (let i = made; i < Math.min(wanted, made + ROWS_PER_TASK); i++) addRow(i);
+    fill(made * 3);
+    if (inputs.length < latest.length) timer = window.setTimeout(grow, 0);
   }
 
   return {
     element,
     update(coords) {
-      const count = coords.length / 3;
-      if (inputs.length !== coords.length) rebuild(count);
-      for (let k = 0; k < coords.length; k++) {
-        const text = formatCoordinate(coords[k]);
-        if (inputs[k].value !== text) inputs[k].value = text;
-      }
+      const countChanged = coords.length !== latest.length;
+      latest = Array.from(coords);
+      if (countChanged) {
+        window.clearTimeout(timer);
+        body.replaceChildren();
+        inputs = [];
+        grow();
+      } else fill(0);
     },
   };
 }

@@ -84,7 +84,11 @@ class SpaceView implements SpaceViewHandle {
   private geometry: SpaceGeometry | null = null;
   private geometryFor = '';
   private frame = 0;
+  /** Whether the canvases were drawn once (see scheduleDraw). */
+  private drawn = false;
   private accuracyFor = '';
+  /** The geometry whose readout is being computed ('' when none). */
+  private accuracyRunning = '';
   private accuracyTimer = 0;
   /** True while a control point is dragged: the accuracy readout waits for a pause. */
   private draggingPoint = false;
@@ -172,6 +176,8 @@ class SpaceView implements SpaceViewHandle {
     if (on) this.draggingPoint = true;
     else if (this.draggingPoint) {
       this.draggingPoint = false;
+      // The run waiting out the drag's pause starts now.
+      this.accuracyRunning = '';
       this.refreshAccuracy();
     }
   }
@@ -282,13 +288,16 @@ class SpaceView implements SpaceViewHandle {
    * table stays, marked busy, until the new one is complete; a newer geometry abandons the run.
    */
   private refreshAccuracy(): void {
-    if (this.accuracyFor === this.geometryFor) return;
+    // A run already going for this geometry goes on (a second render in one task must not restart it).
+    if (this.accuracyFor === this.geometryFor || this.accuracyRunning === this.geometryFor) return;
     window.clearTimeout(this.accuracyTimer);
     this.accuracyTimer = 0;
+    this.accuracyRunning = this.geometryFor;
     const { errorTable, errorPlot } = this.layout;
     errorTable.setAttribute('aria-busy', 'true');
     const run = (): void => {
       const key = this.geometryFor;
+      if (key !== this.accuracyRunning) return;
       const steps = computeAccuracySteps(this.state, this.currentGeometry());
       const slice = (): void => {
         this.accuracyTimer = 0;
@@ -301,14 +310,15 @@ class SpaceView implements SpaceViewHandle {
           return;
         }
         this.accuracyFor = key;
+        this.accuracyRunning = '';
         renderErrorTable(errorTable, r.value);
         renderErrorPlot(errorPlot, r.value);
         errorTable.removeAttribute('aria-busy');
       };
       slice();
     };
-    if (this.draggingPoint) this.accuracyTimer = window.setTimeout(run, 200);
-    else run();
+    // Even the first slice waits for a task of its own: the render that asked for it is long enough.
+    this.accuracyTimer = window.setTimeout(run, this.draggingPoint ? 200 : 0);
   }
 
   private projector(canvas: HTMLCanvasElement): Projector {
@@ -328,12 +338,21 @@ class SpaceView implements SpaceViewHandle {
     drawPanels(this.panels, this.currentGeometry(), options, (canvas) => this.projector(canvas), this.sizes, data);
   }
 
-  /** Draws on the next frame, reading the panels' sizes first (nothing is written before). */
+  /**
+   * Draws on the next frame, reading the panels' sizes first (nothing is written before). The first
+   * draw waits one frame more: the view was just built, and measuring it before the browser has laid
+   * it out would force that layout into the same task as the drawing.
+   */
   private scheduleDraw(): void {
     if (this.frame !== 0) return;
-    this.frame = requestAnimationFrame(() => {
+    const drawNow = (): void => {
       this.sizes.measure(this.panels.map((p) => p.canvas));
       this.draw();
+      this.drawn = true;
+    };
+    this.frame = requestAnimationFrame(() => {
+      if (this.drawn) drawNow();
+      else this.frame = requestAnimationFrame(drawNow);
     });
   }
 
