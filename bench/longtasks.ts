@@ -9,34 +9,12 @@
 
 import { cpus } from 'node:os';
 import { chromium, type Page } from '@playwright/test';
+import { bigPolygon, manyPolygons } from '../tests/fixtures/polygons.js';
 import { CHROMIUM, startPreview } from './preview.js';
 
 const PORT = Number(process.env.BENCH_PORT ?? 4393);
 const RUNS = Number(process.env.BENCH_RUNS ?? 5);
 const DIST = process.env.BENCH_DIST ?? 'dist';
-
-/** 64 polygons of 31 points each, on small circles in a grid, as CSV (a blank line between polygons). */
-function manyPolygons(): string {
-  const shapes: string[] = [];
-  for (let s = 0; s < 64; s++) {
-    const cx = (s % 8) * 3;
-    const cy = Math.floor(s / 8) * 3;
-    const pts: string[] = [];
-    for (let i = 0; i < 31; i++) {
-      const t = (2 * Math.PI * i) / 31;
-      pts.push(`${(cx + Math.cos(t)).toFixed(3)},${(cy + Math.sin(t)).toFixed(3)}`);
-    }
-    shapes.push(pts.join('\n'));
-  }
-  return shapes.join('\n\n');
-}
-
-/** One polygon of 2,000 points (the most a state holds), as CSV. */
-function bigPolygon(): string {
-  return Array.from({ length: 2000 }, (_, i) => `${Math.cos(i / 318.3) * 1234.5678},${Math.sin(i / 318.3) * 987}`).join(
-    '\n',
-  );
-}
 
 async function paste(page: Page, csv: string, count: number): Promise<void> {
   await page.getByTestId('import-text').fill(csv);

@@ -3,6 +3,7 @@
 // and the ones made last work like the first: click, keys, drag, double-click, the stencil.
 import { expect, type Page, test } from '@playwright/test';
 import { NEW_HANDLES_PER_TASK } from '../../web/src/playground/handle-batch';
+import { bigPolygon } from '../fixtures/polygons';
 import { controlPoints, manyPolygons, screen } from './playground.helpers';
 
 /**
@@ -96,8 +97,7 @@ test('the stencil of a refined point lights up its control points in a late batc
 test('a 2,000-point link makes its circles a batch per task while it loads', async ({ page }) => {
   test.setTimeout(120_000);
   await page.goto('./?view=2d&pts=3&a=3&lv=1&p=0,0;1,0;1,1');
-  const csv = Array.from({ length: 2000 }, (_, i) => `${Math.cos(i / 318.3) * 1234.5678},${Math.sin(i / 318.3) * 987}`);
-  await page.getByTestId('import-text').fill(csv.join('\n'));
+  await page.getByTestId('import-text').fill(bigPolygon());
   await page.getByTestId('import-apply').click();
   await allMade(page, 2000);
   await expect.poll(() => page.url()).toContain('#z=');

@@ -1,6 +1,8 @@
 // Shared helpers for the 2D playground's browser tests.
 import { expect, type Page } from '@playwright/test';
 
+export { manyPolygons } from '../fixtures/polygons';
+
 export const SQUARE = 'p=0,0;3,0;3,3;0,3';
 
 /** Opens the page at a query and waits until the refined curve is drawn. */
@@ -48,18 +50,4 @@ export async function urlHas(page: Page, param: string, value: string | RegExp):
   await expect
     .poll(() => new URL(page.url()).searchParams.get(param) ?? '', { timeout: 3000 })
     .toMatch(typeof value === 'string' ? new RegExp(`^${value.replace(/[.*+?^${}()|[\]\\]/g, '\\$&')}$`) : value);
-}
-
-/** 64 polygons of 31 points on small circles in a grid, as the import box takes them. */
-export function manyPolygons(): string {
-  const polygons: string[] = [];
-  for (let s = 0; s < 64; s++) {
-    const pts: string[] = [];
-    for (let i = 0; i < 31; i++) {
-      const t = (2 * Math.PI * i) / 31;
-      pts.push(`${((s % 8) * 3 + Math.cos(t)).toFixed(3)},${(Math.floor(s / 8) * 3 + Math.sin(t)).toFixed(3)}`);
-    }
-    polygons.push(pts.join('\n'));
-  }
-  return polygons.join('\n\n');
 }
