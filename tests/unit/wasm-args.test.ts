@@ -194,34 +194,33 @@ const CURVE_ARGS: Arg[] = [
     () => [new Float64Array(VIEW), 50, 50, 8],
   ),
 ];
+/** The drawing calls Scheme and UserMask share (wasm/drawing.rs emits them from one macro). */
+function drawingArgs(owner: string, make: NonNullable<Arg['make']>): Arg[] {
+  const square = () => new Float64Array(SQUARE);
+  const count: [string, Arg['kind']][] = [
+    ['n', 'integer'],
+    ['levels', 'integer'],
+    ['closed', 'boolean'],
+  ];
+  return [
+    ...args(`${owner}.scalingFunction`, [['levels', 'integer']], make, method('scalingFunction'), () => [2]),
+    ...args(`${owner}.scalingGrid`, [['levels', 'integer']], make, method('scalingGrid'), () => [2]),
+    ...args(`${owner}.setBudget`, [['budget', 'integer']], make, method('setBudget'), () => [1000]),
+    ...args(`${owner}.setCompositeLevels`, [['enabled', 'boolean']], make, method('setCompositeLevels'), () => [true]),
+    ...args(`${owner}.outputCount`, count, make, method('outputCount'), () => [8, 2, true]),
+    ...args(`${owner}.refine`, REFINE, make, method('refine'), () => [square(), 2, 2, true]),
+    ...args(`${owner}.refine (open)`, REFINE, make, method('refine'), () => [square(), 2, 2, false]),
+    ...args(`${owner}.refineInWorkspace`, REFINE, make, method('refineInWorkspace'), () => [square(), 2, 2, true]),
+    ...args(`${owner}.stencilIndices`, STENCIL, make, method('stencilIndices'), () => [8, 1, true]),
+    ...args(`${owner}.stencilWeights`, STENCIL, make, method('stencilWeights'), () => [8, 1, true]),
+    ...args(`${owner}.stencilWeights (open)`, STENCIL, make, method('stencilWeights'), () => [8, 1, false]),
+  ];
+}
+
 const ARGS: Arg[] = [
   ...CURVE_ARGS,
-  ...args('Scheme.scalingFunction', [['levels', 'integer']], scheme, method('scalingFunction'), () => [2]),
-  ...args('Scheme.scalingGrid', [['levels', 'integer']], scheme, method('scalingGrid'), () => [2]),
-  ...args('Scheme.setBudget', [['budget', 'integer']], scheme, method('setBudget'), () => [1000]),
-  ...args('Scheme.setCompositeLevels', [['enabled', 'boolean']], scheme, method('setCompositeLevels'), () => [true]),
-  ...args(
-    'Scheme.outputCount',
-    [
-      ['n', 'integer'],
-      ['levels', 'integer'],
-      ['closed', 'boolean'],
-    ],
-    scheme,
-    method('outputCount'),
-    () => [8, 2, true],
-  ),
-  ...args('Scheme.refine', REFINE, scheme, method('refine'), () => [new Float64Array(SQUARE), 2, 2, true]),
-  ...args('Scheme.refineInWorkspace', REFINE, scheme, method('refineInWorkspace'), () => [
-    new Float64Array(SQUARE),
-    2,
-    2,
-    true,
-  ]),
-  ...args('Scheme.stencilIndices', STENCIL, scheme, method('stencilIndices'), () => [8, 1, true]),
-  ...args('Scheme.stencilWeights', STENCIL, scheme, method('stencilWeights'), () => [8, 1, true]),
-  ...args('UserMask.scalingFunction', [['levels', 'integer']], userMask, method('scalingFunction'), () => [2]),
-  ...args('UserMask.scalingGrid', [['levels', 'integer']], userMask, method('scalingGrid'), () => [2]),
+  ...drawingArgs('Scheme', scheme),
+  ...drawingArgs('UserMask', userMask),
   ...args(
     'new Scheme',
     [
@@ -232,31 +231,6 @@ const ARGS: Arg[] = [
     (w, _o, a) => new w.Scheme(a[0] as number, a[1] as number).free(),
     () => [3, 3],
   ),
-  ...args('UserMask.setBudget', [['budget', 'integer']], userMask, method('setBudget'), () => [1000]),
-  ...args('UserMask.setCompositeLevels', [['enabled', 'boolean']], userMask, method('setCompositeLevels'), () => [
-    true,
-  ]),
-  ...args(
-    'UserMask.outputCount',
-    [
-      ['n', 'integer'],
-      ['levels', 'integer'],
-      ['closed', 'boolean'],
-    ],
-    userMask,
-    method('outputCount'),
-    () => [8, 2, true],
-  ),
-  ...args('UserMask.refine', REFINE, userMask, method('refine'), () => [new Float64Array(SQUARE), 2, 2, true]),
-  ...args('UserMask.refine (open)', REFINE, userMask, method('refine'), () => [new Float64Array(SQUARE), 2, 2, false]),
-  ...args('UserMask.refineInWorkspace', REFINE, userMask, method('refineInWorkspace'), () => [
-    new Float64Array(SQUARE),
-    2,
-    2,
-    true,
-  ]),
-  ...args('UserMask.stencilIndices', STENCIL, userMask, method('stencilIndices'), () => [8, 1, true]),
-  ...args('UserMask.stencilWeights', STENCIL, userMask, method('stencilWeights'), () => [8, 1, false]),
   ...args('UserMask.setValue', [['value', 'string']], tension, method('setValue'), () => ['1/8']),
   ...args('UserMask.smoothnessAt', [['value', 'string']], tension, method('smoothnessAt'), () => ['1/8']),
   ...args(
