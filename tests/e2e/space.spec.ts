@@ -3,6 +3,7 @@
 // codec leaves defaults out and yields an invalid arity at once), the test says so.
 import { expect, type Page, test } from '@playwright/test';
 import { viviani } from '../../web/src/space/curves';
+import { ROWS_PER_TASK } from '../../web/src/space/point-table';
 import { makeProjector } from '../../web/src/space/projection';
 
 const PAGE = process.env.SPACE_PAGE ?? './?view=3d&';
@@ -325,6 +326,33 @@ test.describe('3D view inside the app', () => {
     await expect(page.getByTestId('space-arity')).toHaveValue('3');
     await expect(page.getByTestId('refined-curve')).toHaveAttribute('data-point-count', '648');
     await expect.poll(() => param(page, 'a')).toBe('3');
+  });
+
+  test('a 3D link builds no 2D playground, and a long point table a batch of rows per task', async ({ page }) => {
+    // A start that built everything in one task held the page for 250 ms: the 2D playground was
+    // built though not shown, and 256 rows of three text fields were made and laid out at once.
+    await page.addInitScript(() => {
+      const w = window as unknown as { __rowBatches: number[] };
+      w.__rowBatches = [];
+      new MutationObserver((records) => {
+        let n = 0;
+        for (const r of records) for (const node of r.addedNodes) if ((node as Element).tagName === 'TR') n++;
+        if (n > 0) w.__rowBatches.push(n);
+      }).observe(document, { childList: true, subtree: true });
+    });
+    const errors = watchErrors(page);
+    await open(page, 'curve=viviani&n=256');
+    await expect(page.getByLabel('point 255 z')).toHaveCount(1);
+    const batches = await page.evaluate(() => (window as unknown as { __rowBatches: number[] }).__rowBatches);
+    expect(batches.reduce((a, b) => a + b, 0)).toBeGreaterThanOrEqual(256);
+    expect(Math.max(...batches)).toBeLessThanOrEqual(ROWS_PER_TASK);
+    await expect(page.locator('#view-2d')).toHaveCount(0);
+    // The 2D playground comes when first shown, and the 3D view keeps working after it.
+    await page.getByTestId('view-2d').click();
+    await expect(page.getByTestId('playground-svg')).toBeVisible();
+    await page.getByTestId('view-3d').click();
+    await expect(page.getByLabel('point 255 z')).toHaveCount(1);
+    expect(errors).toEqual([]);
   });
 
   test('test ids stay unique across views; a 3D edit is undone from the 2D toolbar', async ({ page }) => {
