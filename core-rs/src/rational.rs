@@ -14,8 +14,22 @@ const MAX_TEXT: usize = 200;
 /// Largest decimal exponent accepted in `1e-3` style input.
 const MAX_EXPONENT: i64 = 400;
 
-/// The `f64` nearest to `q` (correctly rounded by `num-rational`).
+/// Largest integer magnitude every smaller one of which an `f64` holds exactly: `2^53`.
+const EXACT_INT: u64 = 1 << 53;
+
+/// The `f64` nearest to `q` (ties to even).
+///
+/// When numerator and denominator are both at most `2^53` in magnitude they are exact `f64`s,
+/// and IEEE 754 division rounds their quotient correctly: the same value `num-rational`'s
+/// general conversion finds, at a small part of its cost (a mask of `a = 1001` has thousands
+/// of such coefficients). Larger ones take that general path.
 pub fn rational_to_f64(q: &BigRational) -> f64 {
+    let small = |x: &BigInt| x.magnitude().to_u64().is_some_and(|m| m <= EXACT_INT);
+    if small(q.numer()) && small(q.denom()) {
+        if let (Some(n), Some(d)) = (q.numer().to_f64(), q.denom().to_f64()) {
+            return n / d;
+        }
+    }
     q.to_f64().unwrap_or(f64::NAN)
 }
 
@@ -85,6 +99,30 @@ fn parse_decimal(text: &str) -> Option<BigRational> {
 #[cfg(test)]
 mod tests {
     use super::*;
+    use proptest::prelude::*;
+
+    proptest! {
+        /// The division shortcut gives num-rational's correctly rounded value, bit for bit,
+        /// including at the 2^53 edges.
+        #[test]
+        fn small_rationals_convert_as_the_general_path(
+            n in -(1i64 << 53)..=(1i64 << 53),
+            d in 1i64..=(1i64 << 53),
+            shift in 0u32..=53,
+        ) {
+            for (num, den) in [(n, d), (n >> shift, d), (n, (d >> shift).max(1)), (n | 1, (1i64 << 53) - 1)] {
+                let x = q(num, den);
+                prop_assert_eq!(rational_to_f64(&x).to_bits(), x.to_f64().unwrap().to_bits());
+            }
+        }
+    }
+
+    #[test]
+    fn large_rationals_take_the_general_path() {
+        let big = BigRational::new(BigInt::from(3) << 200, (BigInt::from(1) << 199) + 1);
+        assert_eq!(rational_to_f64(&big), big.to_f64().unwrap());
+        assert_eq!(rational_to_f64(&q((1 << 53) + 1, 3)), q((1 << 53) + 1, 3).to_f64().unwrap());
+    }
 
     fn q(n: i64, d: i64) -> BigRational {
         BigRational::new(n.into(), d.into())

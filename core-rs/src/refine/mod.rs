@@ -179,6 +179,11 @@ impl Refiner {
         (last + before + ends).checked_mul(8 * dim as u128)
     }
 
+    /// The mask `p_k` of rule (3) the refiner applies (the exact rationals its stencils round).
+    pub fn mask(&self) -> &Mask {
+        &self.mask
+    }
+
     /// The stencils used in the interior.
     pub fn stencils(&self) -> &Stencils {
         &self.stencils

@@ -25,8 +25,10 @@ impl Scheme {
     ) -> Result<Scheme, JsError> {
         let (points, arity) = (u32_arg(&points, "points")?, u32_arg(&arity, "arity")?);
         let scheme = crate::Scheme::new(points, arity).map_err(js_err)?;
-        let mask = Mask::from_scheme(&scheme);
-        Ok(Scheme { scheme, mask, drawing: Drawing::new(Refiner::new(&scheme)) })
+        // The refiner's own mask: made twice, it was half the constructor's time at a = 1001.
+        let refiner = Refiner::new(&scheme);
+        let mask = refiner.mask().clone();
+        Ok(Scheme { scheme, mask, drawing: Drawing::new(refiner) })
     }
 
     /// `N`.

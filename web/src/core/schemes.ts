@@ -157,18 +157,26 @@ export interface SchemeInfo {
   readonly coefficients: readonly string[];
 }
 
+/**
+ * The last SchemeInfo made, kept: the side panel asks on every change of the state (a drag asks
+ * each frame), and at a = 1001 the thousands of coefficients as text cost 15 ms to fetch.
+ */
+let lastInfo: SchemeInfo | null = null;
+
 /** What the readouts show of a scheme. Throws the core's Error on an invalid pair. */
 export function schemeInfo(points: number, arity: number): SchemeInfo {
+  if (lastInfo?.points === points && lastInfo.arity === arity) return lastInfo;
   const s = schemeOf(points, arity);
-  return {
+  lastInfo = Object.freeze({
     name: s.name(),
     points: s.points(),
     arity: s.arity(),
     reproductionDegree: s.reproductionDegree(),
-    support: s.support(),
+    support: Object.freeze(s.support()),
     firstIndex: s.firstIndex(),
-    coefficients: s.coefficients(),
-  };
+    coefficients: Object.freeze(s.coefficients()),
+  });
+  return lastInfo;
 }
 
 /** The exact rule (3) behind refined point `index` of one level made from n coarse points. */
