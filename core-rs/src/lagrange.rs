@@ -14,26 +14,90 @@ use num_traits::{One, Zero};
 /// only division is the final one.
 pub fn lagrange_weights(nodes: &[i64], t_num: i64, t_den: i64) -> Vec<BigRational> {
     debug_assert!(t_den > 0);
-    let den_power = BigInt::from(t_den).pow(nodes.len().saturating_sub(1) as u32);
-    nodes
-        .iter()
-        .enumerate()
-        .map(|(j, &xj)| {
-            let mut num = BigInt::one();
-            let mut den = den_power.clone();
-            for (i, &xi) in nodes.iter().enumerate() {
-                if i != j {
-                    num *= BigInt::from(t_num) - BigInt::from(t_den) * BigInt::from(xi);
-                    den *= BigInt::from(xj) - BigInt::from(xi);
-                }
-            }
-            if num.is_zero() {
-                BigRational::zero()
-            } else {
-                BigRational::new(num, den)
-            }
+    (0..nodes.len())
+        .map(|j| {
+            weight_product_i128(nodes, j, t_num, t_den)
+                .or_else(|| weight_i128(nodes, j, t_num, t_den))
+                .unwrap_or_else(|| weight_big(nodes, j, t_num, t_den))
         })
         .collect()
+}
+
+/// The weight `L_j(t)` of [`lagrange_weights`] in big integers throughout.
+fn weight_big(nodes: &[i64], j: usize, t_num: i64, t_den: i64) -> BigRational {
+    let mut num = BigInt::one();
+    let mut den = BigInt::from(t_den).pow(nodes.len().saturating_sub(1) as u32);
+    for (i, &xi) in nodes.iter().enumerate() {
+        if i != j {
+            num *= BigInt::from(t_num) - BigInt::from(t_den) * BigInt::from(xi);
+            den *= BigInt::from(nodes[j]) - BigInt::from(xi);
+        }
+    }
+    if num.is_zero() {
+        BigRational::zero()
+    } else {
+        BigRational::new(num, den)
+    }
+}
+
+/// The weight as one quotient of two products in machine integers, reduced once at the end: the
+/// quickest path, for all the family's schemes of up to 7 points at `a = 1001`. `None` on an
+/// overflow.
+fn weight_product_i128(nodes: &[i64], j: usize, t_num: i64, t_den: i64) -> Option<BigRational> {
+    let mut num = 1i128;
+    let mut den = i128::from(t_den).checked_pow(nodes.len().saturating_sub(1) as u32)?;
+    for (i, &xi) in nodes.iter().enumerate() {
+        if i != j {
+            num = num.checked_mul(i128::from(t_num) - i128::from(t_den) * i128::from(xi))?;
+            den = den.checked_mul(i128::from(nodes[j]) - i128::from(xi))?;
+        }
+    }
+    if num == 0 {
+        return Some(BigRational::zero());
+    }
+    let g = gcd_i128(num, den)?;
+    let (mut num, mut den) = (num / g, den / g);
+    if den < 0 {
+        (num, den) = (num.checked_neg()?, den.checked_neg()?);
+    }
+    Some(BigRational::new_raw(BigInt::from(num), BigInt::from(den)))
+}
+
+/// The same weight in machine integers, as a product of the factors `(t - x_i) / (x_j - x_i)`
+/// kept in lowest terms (each factor is cross-cancelled before it is multiplied in, so the
+/// numbers stay the size of the result). Big integers cost a scheme of `a = 1001` tens of
+/// milliseconds in wasm; `None` on an overflow sends the weight to [`weight_big`].
+fn weight_i128(nodes: &[i64], j: usize, t_num: i64, t_den: i64) -> Option<BigRational> {
+    let (mut num, mut den) = (1i128, 1i128);
+    for (i, &xi) in nodes.iter().enumerate() {
+        if i == j {
+            continue;
+        }
+        let mut f_num = i128::from(t_num) - i128::from(t_den) * i128::from(xi);
+        if f_num == 0 {
+            return Some(BigRational::zero());
+        }
+        let mut f_den = i128::from(t_den) * (i128::from(nodes[j]) - i128::from(xi));
+        let g = gcd_i128(f_num, f_den)?;
+        (f_num, f_den) = (f_num / g, f_den / g);
+        let g1 = gcd_i128(f_num, den)?;
+        let g2 = gcd_i128(num, f_den)?;
+        num = (num / g2).checked_mul(f_num / g1)?;
+        den = (den / g1).checked_mul(f_den / g2)?;
+    }
+    if den < 0 {
+        (num, den) = (num.checked_neg()?, den.checked_neg()?);
+    }
+    Some(BigRational::new_raw(BigInt::from(num), BigInt::from(den)))
+}
+
+/// Greatest common divisor of two nonzero integers, positive (`None` if it is `2^127`).
+fn gcd_i128(a: i128, b: i128) -> Option<i128> {
+    let (mut a, mut b) = (a.unsigned_abs(), b.unsigned_abs());
+    while b != 0 {
+        (a, b) = (b, a % b);
+    }
+    i128::try_from(a).ok()
 }
 
 /// Floating-point Lagrange weights on the nodes `0 ..= count - 1` at `t = s / a`, into `out`.
@@ -62,6 +126,40 @@ mod tests {
 
     fn q(n: i64, d: i64) -> BigRational {
         BigRational::new(n.into(), d.into())
+    }
+
+    #[test]
+    fn machine_integers_give_the_big_integer_weights() {
+        // The family's nodes (odd and even N up to 12) at phases of small and large arities: the
+        // i128 path, where it fits, gives the big-integer weight in the same lowest terms (the
+        // text of a coefficient must not change), and it fits for all of N <= 7 at a = 1001.
+        let (mut fast_count, mut all) = (0, 0);
+        for points in 2..=12i64 {
+            let nodes: Vec<i64> = if points % 2 == 1 {
+                (-(points / 2)..=points / 2).collect()
+            } else {
+                (1 - points / 2..=points / 2).collect()
+            };
+            for a in [2i64, 3, 7, 64, 1000, 1001] {
+                for l in (-a..=a).step_by((a / 16).max(1) as usize) {
+                    for j in 0..nodes.len() {
+                        all += 1;
+                        if let Some(quick) = weight_product_i128(&nodes, j, l, a) {
+                            let big = weight_big(&nodes, j, l, a);
+                            assert_eq!((quick.numer(), quick.denom()), (big.numer(), big.denom()), "N={points} a={a}");
+                        }
+                        let Some(fast) = weight_i128(&nodes, j, l, a) else {
+                            assert!(points > 7, "N={points} a={a} l={l} j={j} left the i128 path");
+                            continue;
+                        };
+                        fast_count += 1;
+                        let big = weight_big(&nodes, j, l, a);
+                        assert_eq!((fast.numer(), fast.denom()), (big.numer(), big.denom()), "N={points} a={a} l={l}");
+                    }
+                }
+            }
+        }
+        assert!(fast_count * 10 > all * 9, "{fast_count} of {all} weights on the i128 path");
     }
 
     #[test]
