@@ -43,6 +43,20 @@ test('the Fig. 4 presets: 12, 4 and 4 closed points at levels 1, 2 and 4', async
   expect(errors).toEqual([]);
 });
 
+test('the mask readout lists a short mask exactly and counts a long one', async ({ page }) => {
+  const errors = await open(page, `pts=3&a=3&lv=1&${SQUARE}`);
+  // (22): the new points 3k +- 1 are -1/9, 8/9, 2/9 of x_{k-1}, x_k, x_{k+1} (mirrored for 3k - 1).
+  await expect(page.getByTestId('readout-mask')).toHaveText('−1/9, 0, 2/9, 8/9, 1, 8/9, 2/9, 0, −1/9');
+  await open(page, `pts=12&a=1000&lv=1&${SQUARE}`);
+  const summary = await page.locator('details.mask summary').textContent();
+  const [first, last] = (summary?.match(/k = (−?-?\d+) … (−?-?\d+)/)?.slice(1) ?? []).map((k) =>
+    Number(k.replace('−', '-')),
+  );
+  expect(last - first + 1).toBeGreaterThan(60);
+  await expect(page.getByTestId('readout-mask')).toHaveText(`${last - first + 1} coefficients (too many to list)`);
+  expect(errors).toEqual([]);
+});
+
 test('an even arity with 3 points is explained in place and nothing changes', async ({ page }) => {
   await open(page, `pts=3&a=3&lv=2&${SQUARE}`);
   await page.getByTestId('scheme-arity').fill('4');

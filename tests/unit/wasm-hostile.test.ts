@@ -170,6 +170,7 @@ const coords = () => new Float64Array([0, 0, 1, 0, 1, 1, 0, 1]);
 const SCHEME_METHODS = [
   'analyze',
   'arity',
+  'coefficientCount',
   'coefficients',
   'firstIndex',
   'name',
@@ -357,6 +358,7 @@ describe('every wasm export under hostile arguments', () => {
     const failures: Failure[] = [];
     for (const m of [
       'arity',
+      'coefficientCount',
       'coefficients',
       'firstIndex',
       'name',

@@ -44,6 +44,7 @@ describe('wasm core in Node', () => {
       const json = JSON.parse(native(['mask', '--points', `${points}`, '--arity', `${arity}`]));
       const scheme = new Scheme(points, arity);
       expect(scheme.coefficients()).toEqual(json.coefficients);
+      expect(scheme.coefficientCount()).toBe(json.coefficients.length);
       expect(scheme.firstIndex()).toBe(json.first);
       expect(scheme.support()).toEqual(json.support);
       expect(scheme.symbolFactor()).toEqual(json.symbol.factor);

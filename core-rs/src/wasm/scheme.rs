@@ -63,6 +63,12 @@ impl Scheme {
         self.mask.first() as i32
     }
 
+    /// How many coefficients the mask has, `p_first ..= p_last` (without making their text).
+    #[wasm_bindgen(js_name = coefficientCount)]
+    pub fn coefficient_count(&self) -> u32 {
+        self.mask.coefficients().len() as u32
+    }
+
     /// The coefficients as the nearest `f64` values.
     pub fn weights(&self) -> Vec<f64> {
         self.mask.coefficients_f64()

@@ -154,12 +154,20 @@ export interface SchemeInfo {
   readonly reproductionDegree: number;
   readonly support: readonly string[];
   readonly firstIndex: number;
-  readonly coefficients: readonly string[];
+  readonly coefficientCount: number;
+  /** The exact coefficients as text, or null when there are more than MAX_LISTED_COEFFICIENTS. */
+  readonly coefficients: readonly string[] | null;
 }
 
 /**
+ * The most coefficients a readout lists: beyond, it gives their count (the text of the 12,000
+ * coefficients of the 12-point scheme at a = 1000 took 40 ms to make and would not be read).
+ */
+export const MAX_LISTED_COEFFICIENTS = 60;
+
+/**
  * The last SchemeInfo made, kept: the side panel asks on every change of the state (a drag asks
- * each frame), and at a = 1001 the thousands of coefficients as text cost 15 ms to fetch.
+ * each frame).
  */
 let lastInfo: SchemeInfo | null = null;
 
@@ -174,7 +182,8 @@ export function schemeInfo(points: number, arity: number): SchemeInfo {
     reproductionDegree: s.reproductionDegree(),
     support: Object.freeze(s.support()),
     firstIndex: s.firstIndex(),
-    coefficients: Object.freeze(s.coefficients()),
+    coefficientCount: s.coefficientCount(),
+    coefficients: s.coefficientCount() > MAX_LISTED_COEFFICIENTS ? null : Object.freeze(s.coefficients()),
   });
   return lastInfo;
 }

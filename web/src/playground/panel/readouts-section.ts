@@ -53,13 +53,13 @@ function countsTable(s: AppState, counts: readonly number[]): HTMLElement {
 }
 
 function maskDetails(info: SchemeInfo): HTMLElement {
-  const n = info.coefficients.length;
-  const shown = n > 60 ? `${n} coefficients (too many to list)` : info.coefficients.map(minusSign).join(', ');
+  const n = info.coefficientCount;
+  const shown = info.coefficients?.map(minusSign).join(', ') ?? `${n} coefficients (too many to list)`;
   return h(
     'details',
     { class: 'mask' },
     h('summary', { text: `Mask p_k, k = ${info.firstIndex} … ${info.firstIndex + n - 1}` }),
-    h('p', { class: 'mono', text: shown }),
+    h('p', { class: 'mono', 'data-testid': 'readout-mask', text: shown }),
   );
 }
 
