@@ -5,7 +5,7 @@
 
 use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::{One, Zero};
+use num_traits::{One, Signed, ToPrimitive, Zero};
 
 /// Exact Lagrange weights `L_j(t)` on the integer `nodes` at `t = t_num / t_den` (`t_den > 0`).
 ///
@@ -16,14 +16,54 @@ pub fn lagrange_weights(nodes: &[i64], t_num: i64, t_den: i64) -> Vec<BigRationa
     debug_assert!(t_den > 0);
     (0..nodes.len())
         .map(|j| {
-            weight_product_i128(nodes, j, t_num, t_den)
-                .or_else(|| weight_i128(nodes, j, t_num, t_den))
-                .unwrap_or_else(|| weight_big(nodes, j, t_num, t_den))
+            weight_product_i128(nodes, j, t_num, t_den).unwrap_or_else(|| weight_by_factors(nodes, j, t_num, t_den))
         })
         .collect()
 }
 
-/// The weight `L_j(t)` of [`lagrange_weights`] in big integers throughout.
+/// The weight with a big-integer numerator, reduced without a big-integer gcd: the denominator
+/// `t_den^(M-1) prod (x_j - x_i)` is a product of machine-sized factors, and dividing out
+/// `gcd(num, f)` factor by factor leaves `num / gcd(num, den)` (for each prime `p` the steps take
+/// `min(v_p(num), v_p(den))` in all). Each step is a big number modulo or over a small one.
+fn weight_by_factors(nodes: &[i64], j: usize, t_num: i64, t_den: i64) -> BigRational {
+    let mut num = BigInt::one();
+    let mut factors: Vec<i128> = Vec::with_capacity(2 * nodes.len());
+    for (i, &xi) in nodes.iter().enumerate() {
+        if i != j {
+            let f = i128::from(t_num) - i128::from(t_den) * i128::from(xi);
+            if f == 0 {
+                return BigRational::zero();
+            }
+            num *= f;
+            factors.push(i128::from(t_den));
+            factors.push(i128::from(nodes[j]) - i128::from(xi));
+        }
+    }
+    let mut den = BigInt::one();
+    for f in factors {
+        let size = f.unsigned_abs();
+        let rest = (&num % size).magnitude().to_u128().unwrap_or(0);
+        let g = gcd_u128(rest, size);
+        num /= g;
+        den *= f / g as i128;
+    }
+    if den.is_negative() {
+        (num, den) = (-num, -den);
+    }
+    BigRational::new_raw(num, den)
+}
+
+/// Greatest common divisor, `gcd(0, b) = b`.
+fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
+    while a != 0 {
+        (a, b) = (b % a, a);
+    }
+    b
+}
+
+/// The weight `L_j(t)` of [`lagrange_weights`] in big integers throughout, reduced by
+/// `BigRational::new`: the reference the other paths are tested against.
+#[cfg(test)]
 fn weight_big(nodes: &[i64], j: usize, t_num: i64, t_den: i64) -> BigRational {
     let mut num = BigInt::one();
     let mut den = BigInt::from(t_den).pow(nodes.len().saturating_sub(1) as u32);
@@ -57,34 +97,6 @@ fn weight_product_i128(nodes: &[i64], j: usize, t_num: i64, t_den: i64) -> Optio
     }
     let g = gcd_i128(num, den)?;
     let (mut num, mut den) = (num / g, den / g);
-    if den < 0 {
-        (num, den) = (num.checked_neg()?, den.checked_neg()?);
-    }
-    Some(BigRational::new_raw(BigInt::from(num), BigInt::from(den)))
-}
-
-/// The same weight in machine integers, as a product of the factors `(t - x_i) / (x_j - x_i)`
-/// kept in lowest terms (each factor is cross-cancelled before it is multiplied in, so the
-/// numbers stay the size of the result). Big integers cost a scheme of `a = 1001` tens of
-/// milliseconds in wasm; `None` on an overflow sends the weight to [`weight_big`].
-fn weight_i128(nodes: &[i64], j: usize, t_num: i64, t_den: i64) -> Option<BigRational> {
-    let (mut num, mut den) = (1i128, 1i128);
-    for (i, &xi) in nodes.iter().enumerate() {
-        if i == j {
-            continue;
-        }
-        let mut f_num = i128::from(t_num) - i128::from(t_den) * i128::from(xi);
-        if f_num == 0 {
-            return Some(BigRational::zero());
-        }
-        let mut f_den = i128::from(t_den) * (i128::from(nodes[j]) - i128::from(xi));
-        let g = gcd_i128(f_num, f_den)?;
-        (f_num, f_den) = (f_num / g, f_den / g);
-        let g1 = gcd_i128(f_num, den)?;
-        let g2 = gcd_i128(num, f_den)?;
-        num = (num / g2).checked_mul(f_num / g1)?;
-        den = (den / g1).checked_mul(f_den / g2)?;
-    }
     if den < 0 {
         (num, den) = (num.checked_neg()?, den.checked_neg()?);
     }
@@ -129,11 +141,11 @@ mod tests {
     }
 
     #[test]
-    fn machine_integers_give_the_big_integer_weights() {
+    fn quick_paths_give_the_big_integer_weights() {
         // The family's nodes (odd and even N up to 12) at phases of small and large arities: the
-        // i128 path, where it fits, gives the big-integer weight in the same lowest terms (the
-        // text of a coefficient must not change), and it fits for all of N <= 7 at a = 1001.
-        let (mut fast_count, mut all) = (0, 0);
+        // i128 quotient where it fits, and the factor-by-factor reduction always, give the
+        // big-integer weight in the same lowest terms (the text of a coefficient must not
+        // change); the i128 quotient fits for every N <= 7 at a = 1001.
         for points in 2..=12i64 {
             let nodes: Vec<i64> = if points % 2 == 1 {
                 (-(points / 2)..=points / 2).collect()
@@ -143,23 +155,17 @@ mod tests {
             for a in [2i64, 3, 7, 64, 1000, 1001] {
                 for l in (-a..=a).step_by((a / 16).max(1) as usize) {
                     for j in 0..nodes.len() {
-                        all += 1;
-                        if let Some(quick) = weight_product_i128(&nodes, j, l, a) {
-                            let big = weight_big(&nodes, j, l, a);
-                            assert_eq!((quick.numer(), quick.denom()), (big.numer(), big.denom()), "N={points} a={a}");
-                        }
-                        let Some(fast) = weight_i128(&nodes, j, l, a) else {
-                            assert!(points > 7, "N={points} a={a} l={l} j={j} left the i128 path");
-                            continue;
-                        };
-                        fast_count += 1;
                         let big = weight_big(&nodes, j, l, a);
-                        assert_eq!((fast.numer(), fast.denom()), (big.numer(), big.denom()), "N={points} a={a} l={l}");
+                        let parts = |w: &BigRational| (w.numer().clone(), w.denom().clone());
+                        match weight_product_i128(&nodes, j, l, a) {
+                            Some(quick) => assert_eq!(parts(&quick), parts(&big), "N={points} a={a} l={l}"),
+                            None => assert!(points > 7, "N={points} a={a} l={l} j={j} overflowed i128"),
+                        }
+                        assert_eq!(parts(&weight_by_factors(&nodes, j, l, a)), parts(&big), "N={points} a={a} l={l}");
                     }
                 }
             }
         }
-        assert!(fast_count * 10 > all * 9, "{fast_count} of {all} weights on the i128 path");
     }
 
     #[test]
