@@ -23,6 +23,8 @@
 
 mod composite;
 mod exact;
+#[cfg(test)]
+mod kernel_tests;
 mod kernels;
 mod levels;
 mod phantom;

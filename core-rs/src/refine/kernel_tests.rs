@@ -1,0 +1,140 @@
+//! The composite kernels against a plain scalar reference, bit for bit: every dimension (the
+//! pair, single and three-coordinate layouts), every segment size (odd and even row counts,
+//! whole and partial blocks of rows), with zero and negative-zero coordinates, closed and open.
+
+use super::composite::Composite;
+use super::kernels::interior_composite;
+use super::*;
+
+/// The sum the kernels make for one row: the weights of the segment's window (zeros where the
+/// row has no tap), as two running sums, even taps and odd taps, the first term of each taken as
+/// it is, then `even + odd`.
+fn reference_row(weights: &[f64], points: &[f64], dim: usize, d: usize) -> f64 {
+    let (mut even, mut odd) = (0.0, 0.0);
+    for (t, w) in weights.iter().enumerate() {
+        let term = w * points[t * dim + d];
+        let sum = if t % 2 == 0 { &mut even } else { &mut odd };
+        *sum = if t < 2 { term } else { *sum + term };
+    }
+    if weights.len() == 1 {
+        even
+    } else {
+        even + odd
+    }
+}
+
+/// All `a^K` new points of every coarse `k` in `ks`, written as `interior_composite` writes them.
+fn reference(c: &Composite, src: &[f64], dim: usize, ks: std::ops::Range<usize>) -> Vec<f64> {
+    let rows = c.rows();
+    let mut out = vec![f64::NAN; ks.end * rows * dim];
+    for k in ks {
+        for (r, row) in c.stencils.rows.iter().enumerate() {
+            let at = (k * rows + r) * dim;
+            if r == 0 && row.is_identity() {
+                out[at..at + dim].copy_from_slice(&src[k * dim..(k + 1) * dim]);
+                continue;
+            }
+            let seg = c.segments.iter().find(|s| (s.first_row..s.first_row + s.rows).contains(&r)).unwrap();
+            // The segment's window starts at coarse k + lo + shift and reads `taps` points.
+            let start = c.lo + seg.shift as i64;
+            let weights: Vec<f64> = (start..start + c.taps as i64)
+                .map(|j| usize::try_from(j - row.offset).ok().and_then(|t| row.weights.get(t)).copied().unwrap_or(0.0))
+                .collect();
+            let first = (k as i64 + start) as usize;
+            let points = &src[first * dim..(first + c.taps) * dim];
+            for d in 0..dim {
+                out[at + d] = reference_row(&weights, points, dim, d);
+            }
+        }
+    }
+    out
+}
+
+/// A deterministic mix of ordinary values, zeros, negative zeros and wide magnitudes; with
+/// `zeros`, only signed zeros and the smallest subnormals (whose products round to signed zeros),
+/// where the order of the sums decides the sign of the result.
+fn coordinates(len: usize, seed: u64, zeros: bool) -> Vec<f64> {
+    let mut state = seed.wrapping_mul(0x9e37_79b9_7f4a_7c15) | 1;
+    (0..len)
+        .map(|_| {
+            state ^= state << 13;
+            state ^= state >> 7;
+            state ^= state << 17;
+            if zeros {
+                return [0.0, -0.0, 5e-324, -5e-324][(state % 4) as usize];
+            }
+            match state % 16 {
+                0 => 0.0,
+                1 => -0.0,
+                2 => (state >> 11) as f64 * 1e-300,
+                3 => -((state >> 11) as f64) * 1e250,
+                _ => (state >> 11) as f64 / (1u64 << 53) as f64 * 2.0 - 1.0,
+            }
+        })
+        .collect()
+}
+
+fn check<const D: usize>(c: &Composite, label: &str) {
+    let width = c.width as i64;
+    for (n, zeros) in [(c.width, false), (c.width + 1, false), (c.width + 6, false), (c.width + 6, true)] {
+        let src = coordinates(n * D, (n * 31 + D) as u64 ^ u64::from(c.levels), zeros);
+        // Every k whose window lies inside the coarse points.
+        let ks = (-c.lo).max(0) as usize..(n as i64 - c.lo - width + 1).max(0) as usize;
+        let want = reference(c, &src, D, ks.clone());
+        let mut got = vec![f64::NAN; want.len()];
+        interior_composite::<D>(c, &src, &mut got, ks.clone());
+        let from = ks.start * c.rows() * D;
+        let same = want[from..].iter().zip(&got[from..]).position(|(p, q)| p.to_bits() != q.to_bits());
+        assert_eq!(
+            same,
+            None,
+            "{label} D={D} K={} n={n}: {:?}",
+            c.levels,
+            same.map(|i| (want[from + i], got[from + i]))
+        );
+    }
+}
+
+#[test]
+fn composite_kernels_match_the_scalar_sums_bit_for_bit() {
+    let schemes = (2u32..=7).flat_map(|n| (2u32..=6).map(move |a| (n, a)));
+    for (n, a) in schemes.filter(|&(n, a)| Scheme::new(n, a).is_ok()) {
+        let r = Refiner::new(&Scheme::new(n, a).unwrap());
+        for c in r.composites() {
+            let label = format!("N={n} a={a}");
+            check::<1>(c, &label);
+            check::<2>(c, &label);
+            check::<3>(c, &label);
+            check::<4>(c, &label);
+        }
+    }
+}
+
+/// Whole refinements, closed and open, in one composite pass: the points the kernels make (all
+/// but the wrap of a closed polygon and the ends of an open one) are the reference sums.
+#[test]
+fn refinements_in_one_composite_pass_are_the_scalar_sums() {
+    for (n, a) in [(5u32, 3u32), (3, 5), (4, 2), (6, 3)] {
+        let r = Refiner::new(&Scheme::new(n, a).unwrap());
+        let c = r.composites().last().unwrap();
+        for dim in 1..=4 {
+            let count = 30;
+            for (topology, zeros) in
+                [Topology::Closed, Topology::Open].into_iter().flat_map(|t| [(t, false), (t, true)])
+            {
+                let pts = coordinates(count * dim, u64::from(n * a) + dim as u64, zeros);
+                assert_eq!(r.composite_for(count, c.levels, topology).map(|c| c.levels), Some(c.levels));
+                let out = r.refine(&pts, dim, c.levels, topology).unwrap();
+                let ks = match topology {
+                    Topology::Closed => super::stencils::interior_range(&c.stencils, count),
+                    Topology::Open => c.open_ends[0]..count - 1 - c.open_ends[1],
+                };
+                assert!(ks.len() >= count / 3, "N={n} a={a}: {ks:?}");
+                let want = reference(c, &pts, dim, ks.clone());
+                let range = ks.start * c.rows() * dim..ks.end * c.rows() * dim;
+                let same = want[range.clone()].iter().zip(&out[range]).all(|(p, q)| p.to_bits() == q.to_bits());
+                assert!(same, "N={n} a={a} dim {dim} {topology:?}");
+            }
+        }
+    }
+}
