@@ -111,7 +111,8 @@ fn composite_kernels_match_the_scalar_sums_bit_for_bit() {
 }
 
 /// Whole refinements, closed and open, in one composite pass: the points the kernels make (all
-/// but the wrap of a closed polygon and the ends of an open one) are the reference sums.
+/// but the wrap of a closed polygon and the ends of an open one) are the reference sums, and
+/// those near the wrap are one running sum over the row, as one level at a time makes them.
 #[test]
 fn refinements_in_one_composite_pass_are_the_scalar_sums() {
     for (n, a) in [(5u32, 3u32), (3, 5), (4, 2), (6, 3)] {
@@ -134,6 +135,21 @@ fn refinements_in_one_composite_pass_are_the_scalar_sums() {
                 let range = ks.start * c.rows() * dim..ks.end * c.rows() * dim;
                 let same = want[range.clone()].iter().zip(&out[range]).all(|(p, q)| p.to_bits() == q.to_bits());
                 assert!(same, "N={n} a={a} dim {dim} {topology:?}");
+                if topology == Topology::Closed {
+                    // Near the wrap: one running sum over the row's taps, the points taken mod n.
+                    for k in (0..ks.start).chain(ks.end..count) {
+                        for (r, row) in c.stencils.rows.iter().enumerate().skip(1) {
+                            for d in 0..dim {
+                                let at =
+                                    |t: usize| (k as i64 + row.offset + t as i64).rem_euclid(count as i64) as usize;
+                                let sum =
+                                    row.weights.iter().enumerate().fold(0.0, |s, (t, w)| s + w * pts[at(t) * dim + d]);
+                                let got = out[(k * c.rows() + r) * dim + d];
+                                assert_eq!(sum.to_bits(), got.to_bits(), "N={n} a={a} dim {dim} k {k} row {r}");
+                            }
+                        }
+                    }
+                }
             }
         }
     }

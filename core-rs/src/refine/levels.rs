@@ -138,19 +138,22 @@ fn closed_level<const D: usize>(
     // Near the wrap (and everywhere when the polygon is shorter than the stencil).
     for k in (0..inner.start.min(n)).chain(inner.end.max(inner.start).min(n)..n) {
         for (r, row) in st.rows.iter().enumerate() {
-            let mut acc = [0.0f64; D];
-            for (t, w) in row.weights.iter().enumerate() {
-                let j = (k as i64 + row.offset + t as i64).rem_euclid(n as i64) as usize;
-                for d in 0..D {
-                    acc[d] += w * src[j * D + d];
-                }
-            }
             let out = &mut dst[(k * a + r) * D..(k * a + r + 1) * D];
             if row.is_identity() {
                 out.copy_from_slice(&src[k * D..(k + 1) * D]);
-            } else {
-                out.copy_from_slice(&acc);
+                continue;
             }
+            let mut acc = [0.0f64; D];
+            // Point `(k + offset + t) mod n`, stepped rather than divided for every tap: a
+            // composite rule has up to 256 rows of up to 12 taps at each of these k.
+            let mut j = (k as i64 + row.offset).rem_euclid(n as i64) as usize;
+            for w in &row.weights {
+                for d in 0..D {
+                    acc[d] += w * src[j * D + d];
+                }
+                j = if j + 1 == n { 0 } else { j + 1 };
+            }
+            out.copy_from_slice(&acc);
         }
     }
 }
