@@ -111,10 +111,13 @@ function nativeBench(): string {
       stdio: ['ignore', 'pipe', 'inherit'],
     },
   );
+  // The bench target's own artifact: cargo also lists the CLI binary it builds for the benches, in
+  // an order that depends on what was rebuilt.
   const exe = text
     .split('\n')
     .filter((l) => l.startsWith('{'))
-    .map((l) => JSON.parse(l) as { executable?: string | null })
+    .map((l) => JSON.parse(l) as { executable?: string | null; target?: { name?: string; kind?: string[] } })
+    .filter((m) => m.target?.name === 'refine' && m.target.kind?.includes('bench'))
     .map((m) => m.executable)
     .filter((e): e is string => typeof e === 'string')
     .pop();
