@@ -6,7 +6,8 @@
 // (from the worker above the threshold, while the control polygon follows the pointer every
 // frame), how many points of the chosen level the page drew, and the main thread's long tasks
 // (over 50 ms: the page was blocked) during the drag. A script, not a test: it prints figures and
-// asserts nothing about speed.
+// asserts nothing about speed. BENCH_DIST=folder measures another built folder (one built before a
+// change, say) with the same script.
 import { cpus } from 'node:os';
 import { chromium, type Page } from '@playwright/test';
 import { CHROMIUM, startPreview } from './preview.js';
@@ -23,6 +24,7 @@ const BASE = `http://127.0.0.1:${PORT}/`; // the same as startPreview's base
 const ONLY = process.env.BENCH_ONLY ?? '';
 /** The cores the page sees (navigator.hardwareConcurrency): 1 gives it one refinement worker. */
 const PAGE_CORES = process.env.BENCH_PAGE_CORES ? Number(process.env.BENCH_PAGE_CORES) : null;
+const DIST = process.env.BENCH_DIST ?? 'dist';
 
 // The 4-point scheme with arity 10 on 10 control points gives exactly 10 * 10^L points.
 const CONTROL = Array.from({ length: 10 }, (_, i) => {
@@ -211,7 +213,7 @@ async function drag3d(page: Page): Promise<string> {
   return row('3D 1M', count, await drag(page, { ...at, counter: '[data-testid="space-view"]', rendered: '#none' }));
 }
 
-const preview = await startPreview(PORT);
+const preview = await startPreview(PORT, DIST);
 try {
   const browser = await chromium.launch(CHROMIUM);
   const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
