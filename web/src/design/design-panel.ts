@@ -5,7 +5,7 @@ import { type LibraryScheme, schemeLibrary } from '../core/library';
 import type { Actions } from '../state/actions';
 import type { AppState, UserMaskSpec } from '../state/state';
 import type { Store } from '../state/store';
-import { h, NoticeSlot } from '../ui/dom';
+import { h, NoticeSlot, setProp, setText } from '../ui/dom';
 import { setSource } from './design-actions';
 import { LibrarySection } from './library-section';
 import { libraryMatch, type ParameterRange, rangeFor, referencesFor } from './parameter-range';
@@ -85,11 +85,14 @@ export class DesignPanel {
       }
     }
     this.draw.checked = s.source === 'mask' && s.userMask !== null;
-    this.draw.disabled = s.userMask === null;
+    setProp(this.draw, 'disabled', s.userMask === null);
     const value = s.paramValue !== null ? `, value ${s.paramValue}` : '';
-    this.drawn.textContent = this.draw.checked
-      ? `Every view draws your mask (a = ${s.userMask?.arity}${value}).`
-      : `Every view draws the ${s.points}-point scheme with a = ${s.arity}.`;
+    setText(
+      this.drawn,
+      this.draw.checked
+        ? `Every view draws your mask (a = ${s.userMask?.arity}${value}).`
+        : `Every view draws the ${s.points}-point scheme with a = ${s.arity}.`,
+    );
     this.parameter.update(s);
     this.sweep.update(s);
   }

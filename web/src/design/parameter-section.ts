@@ -4,7 +4,7 @@
 import type { Actions } from '../state/actions';
 import type { AppState } from '../state/state';
 import { maskParameter } from '../state/state';
-import { h, NoticeSlot } from '../ui/dom';
+import { h, NoticeSlot, setProp, setText } from '../ui/dom';
 import { setParamValue } from './design-actions';
 import { type ParameterRange, readRange } from './parameter-range';
 import { add, compare, rationalText, readRational, scale, sub, toNumber } from './sweep/rational';
@@ -84,9 +84,9 @@ export class ParameterSection {
   update(s: AppState): void {
     const name = s.userMask ? maskParameter(s.userMask.coefficients) : null;
     const has = !!name?.ok && name.value !== null;
-    this.el.hidden = !has;
+    setProp(this.el, 'hidden', !has);
     if (!has || !name?.ok) return;
-    this.nameEl.textContent = name.value ?? '';
+    setText(this.nameEl, name.value ?? '');
     const r = this.range();
     this.loIn.value = r.lo;
     this.hiIn.value = r.hi;

@@ -7,7 +7,7 @@ import { familyMask } from '../core/family-mask';
 import { drawingSchemeOf, schemeOf } from '../core/schemes';
 import { familyLayout, layoutCsv, layoutLatex } from '../scaling';
 import type { AppState, ViewName } from '../state/state';
-import { h, NoticeSlot } from '../ui/dom';
+import { h, NoticeSlot, setProp } from '../ui/dom';
 import { downloadBlob, downloadText } from './download';
 import { curve3dFromState, type MaskSource, points2d, scene2dFromState } from './from-state';
 import { exportFileName, maskFileName } from './names';
@@ -89,7 +89,7 @@ export class ExportPanel {
   update(s: AppState): void {
     for (const b of BUTTONS) {
       const button = this.buttons.get(b.format);
-      if (button) button.hidden = !b.views.includes(s.view);
+      if (button) setProp(button, 'hidden', !b.views.includes(s.view));
     }
   }
 

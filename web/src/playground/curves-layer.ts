@@ -5,6 +5,7 @@
 import { canvasSurface } from '../draw/canvas-surface';
 import { drawScene, type Scene } from '../draw/plane';
 import { type AppState, drawnArity } from '../state/state';
+import { setAttr } from '../ui/dom';
 import { drawnCounts, type Picture } from './refiner';
 import type { Stage } from './stage';
 import { shownLevel } from './story';
@@ -34,13 +35,13 @@ export function drawCurvesOn(stage: Stage, s: AppState, picture: Picture): void 
     };
     drawScene(canvasSurface(ctx), scene);
   }
-  canvas.dataset.pointCount = String(counts[levels]);
+  // Written only where they change, like every other attribute a frame of a drag could rewrite.
+  setAttr(canvas, 'data-point-count', String(counts[levels]));
   // What reached the page of the chosen level: every point, or the screen's share from the worker.
-  canvas.dataset.drawnPoints = String(
-    picture.levelData.reduce((n, l) => n + ((l[levels]?.coords.length ?? 0) >> 1), 0),
-  );
+  const drawn = picture.levelData.reduce((n, l) => n + ((l[levels]?.coords.length ?? 0) >> 1), 0);
+  setAttr(canvas, 'data-drawn-points', String(drawn));
   // The world -> screen map, for tests and tools: screen = (x + k wx, y - k wy).
-  stage.svg.attr('data-view', `${view.k},${view.x},${view.y}`);
-  canvas.dataset.levelCounts = counts.join(',');
-  canvas.dataset.level = String(levels);
+  setAttr(stage.svgNode, 'data-view', `${view.k},${view.x},${view.y}`);
+  setAttr(canvas, 'data-level-counts', counts.join(','));
+  setAttr(canvas, 'data-level', String(levels));
 }

@@ -6,6 +6,7 @@ import { type D3DragEvent, drag } from 'd3-drag';
 import { toScreen, type View } from '../draw/plane';
 import { HANDLE_RADIUS } from '../draw/styles';
 import type { AppState, Pt } from '../state/state';
+import { setAttr } from '../ui/dom';
 import { formatCoordinate } from '../ui/format';
 import type { PointRef } from './editor';
 import { handleBatch, NEW_HANDLES_PER_TASK } from './handle-batch';
@@ -208,7 +209,7 @@ export class HandleLayer {
       this.frame = requestAnimationFrame(() => {
         this.timer = setTimeout(this.step, 0);
       });
-    this.g.attr('data-pending', String(this.pending));
+    setAttr(this.g.node() as SVGGElement, 'data-pending', String(this.pending));
   };
 }
 

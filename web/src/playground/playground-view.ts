@@ -7,7 +7,7 @@ import { drawnBounds, fitBox } from '../draw/fit';
 import { toWorld } from '../draw/plane';
 import type { AppState } from '../state/state';
 import type { Store } from '../state/store';
-import { h, NoticeSlot } from '../ui/dom';
+import { h, NoticeSlot, setAttr, setProp } from '../ui/dom';
 import { roundTo } from '../ui/format';
 import { drawCurvesOn } from './curves-layer';
 import {
@@ -389,9 +389,10 @@ export class Playground {
     this.stage.el.classList.toggle('locked', s.lock.includes('edit'));
     // While the worker makes the new levels, the previous ones stay on screen.
     const pending = this.refiner.pending;
-    this.refining.hidden = !pending;
-    this.stage.canvas.dataset.refining = String(pending);
-    this.stage.canvas.dataset.pictures = String(this.refiner.pictures);
-    this.stage.canvas.dataset.workerJobs = String(this.refiner.workerJobs);
+    const canvas = this.stage.canvas;
+    setProp(this.refining, 'hidden', !pending);
+    setAttr(canvas, 'data-refining', String(pending));
+    setAttr(canvas, 'data-pictures', String(this.refiner.pictures));
+    setAttr(canvas, 'data-worker-jobs', String(this.refiner.workerJobs));
   }
 }

@@ -87,12 +87,16 @@ export function renderStencil(
   st: Stencil | null,
   view: View,
 ): void {
-  g.selectAll('*').remove();
-  readout.replaceChildren();
   if (!hover || !st) {
-    readout.append(h('span', { class: 'muted', text: HINT }));
+    // Nothing hovered, as in every frame of a drag: the hint stays, unless it is not shown yet.
+    if (g.node()?.firstChild) g.selectAll('*').remove();
+    const shown = readout.firstElementChild;
+    if (readout.childElementCount !== 1 || shown?.textContent !== HINT || !shown.classList.contains('muted'))
+      readout.replaceChildren(h('span', { class: 'muted', text: HINT }));
     return;
   }
+  g.selectAll('*').remove();
+  readout.replaceChildren();
   const [fx, fy] = toScreen(view, st.fine[0], st.fine[1]);
   st.indices.forEach((_, j) => {
     const [cx, cy] = toScreen(view, st.coarse[2 * j], st.coarse[2 * j + 1]);

@@ -5,7 +5,7 @@
 
 import type { Actions } from '../state/actions';
 import { type AppState, STORY_SPEEDS, type Story } from '../state/state';
-import { h } from '../ui/dom';
+import { h, setAttr, setProp, setText } from '../ui/dom';
 import { isLastStep, nextStep, previousStep, startStory } from './story';
 
 export class StoryBar {
@@ -100,30 +100,34 @@ export class StoryBar {
     this.update(this.get());
   }
 
+  /** Shows the state; written only where it changes (this runs on every frame of a drag). */
   update(s: AppState): void {
     const t = s.story;
     this.el.classList.toggle('active', t !== null);
-    this.toggle.textContent = t ? 'End the story' : 'Play the levels as a story';
-    this.toggle.setAttribute('aria-pressed', String(t !== null));
+    setText(this.toggle, t ? 'End the story' : 'Play the levels as a story');
+    setAttr(this.toggle, 'aria-pressed', String(t !== null));
     const playing = this.timer !== 0;
-    this.play.textContent = playing ? '❚❚ Pause' : '▶ Play';
-    this.play.setAttribute('aria-label', playing ? 'Pause' : 'Play');
-    this.play.setAttribute('aria-pressed', String(playing));
-    this.play.disabled = s.levels < 1 || s.shapes.length === 0;
-    this.back.disabled = t === null || (t.level === 1 && t.part === 'stencil');
-    this.forward.disabled = t !== null && isLastStep(t, s.levels);
-    this.speed.disabled = t === null;
-    this.vertex.disabled = t === null;
+    setText(this.play, playing ? '❚❚ Pause' : '▶ Play');
+    setAttr(this.play, 'aria-label', playing ? 'Pause' : 'Play');
+    setAttr(this.play, 'aria-pressed', String(playing));
+    setProp(this.play, 'disabled', s.levels < 1 || s.shapes.length === 0);
+    setProp(this.back, 'disabled', t === null || (t.level === 1 && t.part === 'stencil'));
+    setProp(this.forward, 'disabled', t !== null && isLastStep(t, s.levels));
+    setProp(this.speed, 'disabled', t === null);
+    setProp(this.vertex, 'disabled', t === null);
     if (t) {
       this.speed.value = String(t.speed);
       if (document.activeElement !== this.vertex) this.vertex.value = String(t.vertex);
     }
-    this.status.dataset.level = t ? String(t.level) : '';
-    this.status.dataset.part = t ? t.part : '';
-    this.status.textContent = t
-      ? t.part === 'stencil'
-        ? `Level ${t.level} of ${s.levels}: the new points next to vertex ${t.vertex}, each from its stencil`
-        : `Level ${t.level} of ${s.levels}: all its points`
-      : '';
+    setAttr(this.status, 'data-level', t ? String(t.level) : '');
+    setAttr(this.status, 'data-part', t ? t.part : '');
+    setText(
+      this.status,
+      t
+        ? t.part === 'stencil'
+          ? `Level ${t.level} of ${s.levels}: the new points next to vertex ${t.vertex}, each from its stencil`
+          : `Level ${t.level} of ${s.levels}: all its points`
+        : '',
+    );
   }
 }

@@ -1,7 +1,7 @@
 // The playground's toolbar: undo/redo, open/closed, a new polygon, delete, clear, fit.
 
 import type { AppState } from '../state/state';
-import { h } from '../ui/dom';
+import { h, setAttr, setProp, setText } from '../ui/dom';
 
 export interface ToolbarActions {
   undo(): void;
@@ -58,11 +58,13 @@ export function updateToolbar(
   pendingNewShape: boolean,
 ): void {
   const { undo, redo, closed, newShape } = bar;
-  undo.disabled = !history.canUndo();
-  redo.disabled = !history.canRedo();
-  closed.textContent = s.closed ? 'Closed' : 'Open';
-  closed.setAttribute('aria-pressed', String(s.closed));
-  closed.title = s.closed ? 'Closed polygons: click for open polylines' : 'Open polylines: click for closed polygons';
-  closed.disabled = s.lock.includes('closed');
-  newShape.setAttribute('aria-pressed', String(pendingNewShape));
+  // Written only where they change: this runs on every frame of a drag.
+  setProp(undo, 'disabled', !history.canUndo());
+  setProp(redo, 'disabled', !history.canRedo());
+  setText(closed, s.closed ? 'Closed' : 'Open');
+  setAttr(closed, 'aria-pressed', String(s.closed));
+  const title = s.closed ? 'Closed polygons: click for open polylines' : 'Open polylines: click for closed polygons';
+  setProp(closed, 'title', title);
+  setProp(closed, 'disabled', s.lock.includes('closed'));
+  setAttr(newShape, 'aria-pressed', String(pendingNewShape));
 }

@@ -22,6 +22,25 @@ export function h<K extends keyof HTMLElementTagNameMap>(
   return el;
 }
 
+/**
+ * Sets a node's text only when it differs. Writing the same text again still replaces the text
+ * node, and the browser styles, lays out and paints that part of the page again: a view that shows
+ * the state on every change (every frame of a drag) would pay for each label it holds.
+ */
+export function setText(node: Node, text: string): void {
+  if (node.textContent !== text) node.textContent = text;
+}
+
+/** Sets an attribute only when it differs (writing the same value is still a mutation, restyled). */
+export function setAttr(el: Element, name: string, value: string): void {
+  if (el.getAttribute(name) !== value) el.setAttribute(name, value);
+}
+
+/** Sets a property (disabled, hidden, title, ...) only when it differs, for the same reason. */
+export function setProp<T extends object, K extends keyof T>(el: T, key: K, value: T[K]): void {
+  if (el[key] !== value) el[key] = value;
+}
+
 /** A place that shows at most one notice (an error or a hint) and can be cleared. */
 export class NoticeSlot {
   readonly el: HTMLElement;

@@ -5,7 +5,7 @@
 import type { Actions } from '../../state/actions';
 import type { AppState } from '../../state/state';
 import { maskParameter } from '../../state/state';
-import { h, NoticeSlot } from '../../ui/dom';
+import { h, NoticeSlot, setProp } from '../../ui/dom';
 import { setParamValue } from '../design-actions';
 import type { ParameterRange } from '../parameter-range';
 import { readRational, toNumber } from './rational';
@@ -90,7 +90,7 @@ export class SweepSection {
       this.list.replaceChildren();
     }
     const name = s.userMask ? maskParameter(s.userMask.coefficients) : null;
-    this.el.hidden = !(name?.ok && name.value !== null);
+    setProp(this.el, 'hidden', !(name?.ok && name.value !== null));
     const v = s.paramValue === null ? null : readRational(s.paramValue);
     const x = v ? toNumber(v) : null;
     if (x !== this.current) {

@@ -2,7 +2,7 @@
 
 import { COMPARE_STYLE } from '../../draw/styles';
 import { type AppState, type Compare, MAX_ARITY, MIN_ARITY } from '../../state/state';
-import { h, NoticeSlot } from '../../ui/dom';
+import { h, NoticeSlot, setProp } from '../../ui/dom';
 import type { PlaneActions } from '../plane-actions';
 import { pointsSelect, type Section, section, swatch } from './parts';
 
@@ -56,11 +56,11 @@ export class CompareSection implements Section {
 
   update(s: AppState): void {
     this.kind.value = s.compare.kind;
-    this.row.hidden = s.compare.kind !== 'scheme';
+    setProp(this.row, 'hidden', s.compare.kind !== 'scheme');
     if (s.compare.kind === 'scheme') {
       this.points.value = String(s.compare.points);
       if (document.activeElement !== this.arity) this.arity.value = String(s.compare.arity);
     }
-    this.kind.disabled = s.lock.includes('compare');
+    setProp(this.kind, 'disabled', s.lock.includes('compare'));
   }
 }

@@ -1,7 +1,7 @@
 // The Fig. 3 construction: which polygon and coarse vertex to show it at, and its formula.
 
 import type { AppState } from '../../state/state';
-import { h, NoticeSlot } from '../../ui/dom';
+import { h, NoticeSlot, setText } from '../../ui/dom';
 import type { PlaneActions } from '../plane-actions';
 import { type Section, section } from './parts';
 
@@ -52,6 +52,6 @@ export class Fig3Section implements Section {
       if (document.activeElement !== this.shape) this.shape.value = String(s.fig3.shape + 1);
       if (document.activeElement !== this.vertex) this.vertex.value = String(s.fig3.vertex);
     }
-    this.note.textContent = s.points === 3 && s.arity === 3 ? FORMULA : OTHER_SCHEME;
+    setText(this.note, s.points === 3 && s.arity === 3 ? FORMULA : OTHER_SCHEME);
   }
 }

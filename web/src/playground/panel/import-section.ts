@@ -1,7 +1,7 @@
 // Import points: paste CSV or JSON; nothing is replaced unless the whole text is valid.
 
 import type { AppState } from '../../state/state';
-import { h, NoticeSlot } from '../../ui/dom';
+import { h, NoticeSlot, setProp } from '../../ui/dom';
 import type { PlaneActions } from '../plane-actions';
 import { type Section, section } from './parts';
 
@@ -29,7 +29,7 @@ export class ImportSection implements Section {
 
   update(s: AppState): void {
     const locked = s.lock.includes('edit');
-    this.button.disabled = locked;
-    this.text.disabled = locked;
+    setProp(this.button, 'disabled', locked);
+    setProp(this.text, 'disabled', locked);
   }
 }

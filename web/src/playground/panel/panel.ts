@@ -23,6 +23,8 @@ export class Panel {
   private readonly fig3: Fig3Section;
   private readonly readouts = new ReadoutsSection();
   private readonly importer: ImportSection;
+  /** The scheme the facts were last read for (reading them from the core on every change of a drag costs). */
+  private info: { points: number; arity: number; info: SchemeInfo | null } | null = null;
 
   constructor(actions: PlaneActions) {
     this.scheme = new SchemeSection(actions);
@@ -43,12 +45,7 @@ export class Panel {
       const notices = [this.presets, this.compare, this.fig3, this.importer].map((sec) => sec.notice);
       for (const n of [...notices, this.scheme.levelsNotice]) n.set(null);
     }
-    let info: SchemeInfo | null = null;
-    try {
-      info = schemeInfo(s.points, s.arity);
-    } catch {
-      info = null;
-    }
+    const info = this.infoOf(s.points, s.arity);
     this.scheme.update(s, info);
     this.presets.update(s);
     this.layers.update(s);
@@ -56,5 +53,18 @@ export class Panel {
     this.fig3.update(s);
     this.readouts.update(s, info);
     this.importer.update(s);
+  }
+
+  private infoOf(points: number, arity: number): SchemeInfo | null {
+    const known = this.info;
+    if (known && known.points === points && known.arity === arity) return known.info;
+    let info: SchemeInfo | null = null;
+    try {
+      info = schemeInfo(points, arity);
+    } catch {
+      info = null;
+    }
+    this.info = { points, arity, info };
+    return info;
   }
 }

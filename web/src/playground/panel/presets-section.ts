@@ -1,7 +1,7 @@
 // Presets: the paper's figures and a few more, one click each.
 
 import type { AppState } from '../../state/state';
-import { h, NoticeSlot } from '../../ui/dom';
+import { h, NoticeSlot, setProp } from '../../ui/dom';
 import type { PlaneActions } from '../plane-actions';
 import { PRESETS } from '../presets';
 import { type Section, section } from './parts';
@@ -23,6 +23,6 @@ export class PresetsSection implements Section {
   }
 
   update(s: AppState): void {
-    for (const b of this.box.querySelectorAll('button')) b.disabled = s.lock.includes('preset');
+    for (const b of this.box.querySelectorAll('button')) setProp(b, 'disabled', s.lock.includes('preset'));
   }
 }

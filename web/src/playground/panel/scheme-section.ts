@@ -2,7 +2,7 @@
 
 import type { SchemeInfo } from '../../core/schemes';
 import { type AppState, MAX_ARITY, MAX_LEVELS, MIN_ARITY } from '../../state/state';
-import { h, NoticeSlot } from '../../ui/dom';
+import { h, NoticeSlot, setProp, setText } from '../../ui/dom';
 import type { PlaneActions } from '../plane-actions';
 import { pointsSelect, type Section, section } from './parts';
 
@@ -81,10 +81,11 @@ export class SchemeSection implements Section {
     }
     this.shown = { points: s.points, arity: s.arity, levels: s.levels };
     const lock = new Set(s.lock);
-    this.pointsSel.disabled = lock.has('points');
-    this.arityIn.readOnly = lock.has('arity');
-    this.arityIn.disabled = lock.has('arity');
-    this.levelsIn.disabled = lock.has('levels');
-    this.schemeName.textContent = info ? `The ${info.name} scheme` : '';
+    // Written only where they change: this runs on every frame of a drag.
+    setProp(this.pointsSel, 'disabled', lock.has('points'));
+    setProp(this.arityIn, 'readOnly', lock.has('arity'));
+    setProp(this.arityIn, 'disabled', lock.has('arity'));
+    setProp(this.levelsIn, 'disabled', lock.has('levels'));
+    setText(this.schemeName, info ? `The ${info.name} scheme` : '');
   }
 }
