@@ -220,3 +220,58 @@ test('fitting the view while zoomed in takes in the parts of the curve the worke
   const [whole, corner] = fitted.map((b) => b.split(',').map(Number));
   for (let i = 0; i < 4; i++) expect(Math.abs(corner[i] - whole[i])).toBeLessThanOrEqual(0.015);
 });
+
+test('a frame of a drag that copies the levels from their bitmap shows the picture drawn directly', async ({
+  page,
+}) => {
+  await page.goto(`./${MILLION}`);
+  const curve = page.getByTestId('refined-curve');
+  await expect(curve).not.toHaveAttribute('data-pictures', '0', { timeout: 30_000 });
+  await expect(curve).toHaveAttribute('data-refining', 'false', { timeout: 30_000 });
+  const box = (await page.getByTestId('control-point').first().boundingBox())!;
+  const at = { x: box.x + box.width / 2, y: box.y + box.height / 2 };
+  // In the page, frame by frame: press the point and move it; once the worker's levels for the
+  // moved polygon are drawn, move it to the same place again. Until the worker answers that
+  // request, a frame draws the same levels under the same polygon: from the bitmap.
+  const copied = await page.evaluate(async ({ x, y }) => {
+    const canvas = document.querySelector('[data-testid="refined-curve"]') as HTMLCanvasElement;
+    const handle = document.querySelector('[data-testid="control-point"]') as Element;
+    const fire = (type: string, on: EventTarget, cx: number, cy: number) =>
+      on.dispatchEvent(
+        new MouseEvent(type, { clientX: cx, clientY: cy, bubbles: true, cancelable: true, button: 0, view: window }),
+      );
+    const frame = () => new Promise((resolve) => requestAnimationFrame(resolve));
+    fire('mousedown', handle, x, y);
+    let pixels: number[] | null = null;
+    for (let tries = 0; tries < 50 && pixels === null; tries++) {
+      fire('mousemove', window, x + 20, y + 10);
+      await frame(); // the app draws in this frame, before this callback
+      if (canvas.dataset.levelsCopied === 'true') {
+        const ctx = canvas.getContext('2d') as CanvasRenderingContext2D;
+        pixels = Array.from(ctx.getImageData(0, 0, canvas.width, canvas.height).data);
+      } else for (let i = 0; i < 200 && canvas.dataset.refining !== 'false'; i++) await frame();
+    }
+    fire('mouseup', window, x + 20, y + 10);
+    return pixels;
+  }, at);
+  expect(copied, 'no frame of the drag copied its levels').not.toBeNull();
+  // After the release the same polygon and levels are drawn directly.
+  await expect(curve).toHaveAttribute('data-levels-copied', 'false');
+  await expect(curve).toHaveAttribute('data-refining', 'false', { timeout: 30_000 });
+  const direct = await curve.evaluate((c: HTMLCanvasElement) =>
+    Array.from((c.getContext('2d') as CanvasRenderingContext2D).getImageData(0, 0, c.width, c.height).data),
+  );
+  expect(direct.length).toBe(copied!.length);
+  // Compared as the canvas holds them, premultiplied by alpha: read back unpremultiplied, a faint
+  // pixel's colour would magnify its rounding.
+  const premultiplied = (px: number[], i: number) => (i % 4 === 3 ? px[i] : (px[i] * px[i - (i % 4) + 3]) / 255);
+  let worst = 0;
+  let inked = 0;
+  for (let i = 0; i < direct.length; i++) {
+    worst = Math.max(worst, Math.abs(premultiplied(direct, i) - premultiplied(copied!, i)));
+    if (i % 4 === 3 && direct[i] > 128) inked++;
+  }
+  expect(inked, 'the direct picture shows the curve').toBeGreaterThan(1000);
+  // Steps of rounding where a level is laid over the polygon, nothing more.
+  expect(worst).toBeLessThanOrEqual(2);
+});

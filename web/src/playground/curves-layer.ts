@@ -6,11 +6,19 @@ import { canvasSurface } from '../draw/canvas-surface';
 import { drawScene, type Scene } from '../draw/plane';
 import { type AppState, drawnArity } from '../state/state';
 import { setAttr } from '../ui/dom';
+import { LevelsLayer } from './levels-layer';
 import { drawnCounts, type Picture } from './refiner';
 import type { Stage } from './stage';
 import { shownLevel } from './story';
 
-export function drawCurvesOn(stage: Stage, s: AppState, picture: Picture): void {
+/** Per stage, while a point is dragged: the levels' bitmap, for frames in which only the polygon moved. */
+const dragLayers = new WeakMap<Stage, LevelsLayer>();
+
+export function drawCurvesOn(stage: Stage, s: AppState, picture: Picture, dragging = false): void {
+  // Made when a drag starts, forgotten (with its bitmap) when it ends.
+  if (!dragging) dragLayers.delete(stage);
+  else if (!dragLayers.has(stage)) dragLayers.set(stage, new LevelsLayer());
+  const layer = dragLayers.get(stage) ?? null;
   const { canvas, view, width, height } = stage;
   const levels = s.levels;
   const counts = drawnCounts(s, picture.levelData);
@@ -33,7 +41,10 @@ export function drawCurvesOn(stage: Stage, s: AppState, picture: Picture): void 
       compare: picture.compare?.map((l) => l.coords) ?? null,
       catmullRom: s.compare.kind === 'catmull-rom' ? s.shapes : null,
     };
-    drawScene(canvasSurface(ctx), scene);
+    const copied = layer?.draw(ctx, scene, dpr) === true;
+    if (!copied) drawScene(canvasSurface(ctx), scene);
+    // Whether this frame's levels came from the drag's bitmap (tests compare such a frame).
+    setAttr(canvas, 'data-levels-copied', String(copied));
   }
   // Written only where they change, like every other attribute a frame of a drag could rewrite.
   setAttr(canvas, 'data-point-count', String(counts[levels]));

@@ -330,7 +330,7 @@ export class Playground {
     const { view, width, height } = this.stage;
     const picture = refinePicture(this.refiner, s, { ...view, width, height });
     this.levelData = picture.levelData;
-    drawCurvesOn(this.stage, s, picture);
+    drawCurvesOn(this.stage, s, picture, this.dragging);
     if (picture.error) this.showEdit(`The core refused: ${picture.error}`);
   }
 
