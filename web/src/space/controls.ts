@@ -2,6 +2,7 @@
 // what the user did (raw text included); the view decides what is valid.
 
 import { CAMERA_PRESETS } from '../state/space';
+import { setProp, setText } from '../ui/dom';
 import { MAX_LEVEL, type SpaceViewState } from './state';
 
 export type NumberField = 'samples' | 'phase' | 'r' | 'b' | 'points' | 'arity';
@@ -173,14 +174,15 @@ export function createControls(emit: (event: ControlEvent) => void): Controls {
     update(state) {
       curve.value = state.curve;
       for (const field of Object.keys(numbers) as NumberField[]) numbers[field].value = String(state[field]);
-      bLabel.hidden = state.curve !== 'baseball';
-      sampleButtons.hidden = state.curve !== 'viviani';
+      // Written only when they change: this runs on every frame of a drag.
+      setProp(bLabel, 'hidden', state.curve !== 'baseball');
+      setProp(sampleButtons, 'hidden', state.curve !== 'viviani');
       for (const [level, box] of levels.boxes) box.checked = state.levels.includes(level);
       projection.value = state.projection;
       const preset = Object.entries(CAMERA_PRESETS).find(([, p]) => p.yaw === state.yaw && p.pitch === state.pitch);
       camera.value = preset ? preset[0] : '';
       context.checked = state.context;
-      contextText.textContent = state.curve === 'viviani' ? 'Sphere and cylinder' : 'Ball';
+      setText(contextText, state.curve === 'viviani' ? 'Sphere and cylinder' : 'Ball');
       exact.checked = state.exact;
     },
   };

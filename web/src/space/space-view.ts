@@ -9,6 +9,7 @@ import './space.css';
 import type { RefineService } from '../core/refine-client';
 import { sharedClient } from '../core/refine-pool';
 import { drawingSchemeOf, schemeOf } from '../core/schemes';
+import { setAttr, setProp, setText } from '../ui/dom';
 import { type Controls, createControls } from './controls';
 import { controlEdit, type Edit, pointEdit } from './edits';
 import { renderErrorPlot, renderErrorTable } from './error-readout';
@@ -192,25 +193,28 @@ class SpaceView implements SpaceViewHandle {
     const messages = [...this.editProblems];
     const g = this.currentGeometry();
     if (g.schemeError !== null) messages.push(`No refinement: ${g.schemeError}`);
-    noticeText.replaceChildren(
-      ...messages.map((m) => {
-        const line = document.createElement('div');
-        line.textContent = m;
-        return line;
-      }),
-    );
-    notice.hidden = messages.length === 0;
+    // Written only when it changes, as every attribute below: this runs on every frame of a drag.
+    const lines = [...noticeText.children].map((line) => line.textContent);
+    if (lines.length !== messages.length || lines.some((line, i) => line !== messages[i]))
+      noticeText.replaceChildren(
+        ...messages.map((m) => {
+          const line = document.createElement('div');
+          line.textContent = m;
+          return line;
+        }),
+      );
+    setProp(notice, 'hidden', messages.length === 0);
     // Only a notice that shows carries the id: the app's other notices use it too.
-    if (this.active && !notice.hidden) notice.dataset.testid = 'notice';
-    else delete notice.dataset.testid;
+    if (this.active && !notice.hidden) setAttr(notice, 'data-testid', 'notice');
+    else notice.removeAttribute('data-testid');
   }
 
   private updateCameraAttributes(): void {
     const host = this.layout.panelsHost;
-    host.dataset.yaw = String(this.state.yaw);
-    host.dataset.pitch = String(this.state.pitch);
-    host.dataset.zoom = String(this.state.zoom);
-    host.dataset.projection = this.state.projection;
+    setAttr(host, 'data-yaw', String(this.state.yaw));
+    setAttr(host, 'data-pitch', String(this.state.pitch));
+    setAttr(host, 'data-zoom', String(this.state.zoom));
+    setAttr(host, 'data-projection', this.state.projection);
   }
 
   /** Everything but the canvases, synchronously; then the canvases. */
@@ -221,12 +225,12 @@ class SpaceView implements SpaceViewHandle {
     this.controls.update(state);
     this.showNotice();
     this.panels = ensurePanels(this.panels, state.levels, host, (canvas) => attachGestures(canvas, this.gestures));
-    host.dataset.curve = state.curve;
-    host.dataset.samples = String(state.samples);
+    setAttr(host, 'data-curve', state.curve);
+    setAttr(host, 'data-samples', String(state.samples));
     this.updateCameraAttributes();
     this.refreshPanels();
-    this.layout.schemeLine.textContent =
-      g.schemeError === null ? `${g.schemeName} scheme, closed, ${state.samples} control points` : '';
+    const scheme = g.schemeError === null ? `${g.schemeName} scheme, closed, ${state.samples} control points` : '';
+    setText(this.layout.schemeLine, scheme);
     this.refreshAccuracy();
     this.pointTable.update(g.control);
     this.scheduleDraw();
@@ -238,16 +242,16 @@ class SpaceView implements SpaceViewHandle {
     const data = this.panelData();
     const finest = Math.max(...this.panels.map((p) => (data(p.level) ? p.level : 0)));
     this.panels.forEach((p, i) => {
-      p.canvas.dataset.pointCount = String(data(p.level)?.count ?? 0);
-      if (this.active && p.level === finest && finest > 0) p.canvas.dataset.testid = 'refined-curve';
-      else delete p.canvas.dataset.testid;
-      p.canvas.setAttribute('aria-label', `${panelLabel(i, p, g, data)}; drag to turn`);
+      setAttr(p.canvas, 'data-point-count', String(data(p.level)?.count ?? 0));
+      if (this.active && p.level === finest && finest > 0) setAttr(p.canvas, 'data-testid', 'refined-curve');
+      else p.canvas.removeAttribute('data-testid');
+      setAttr(p.canvas, 'aria-label', `${panelLabel(i, p, g, data)}; drag to turn`);
     });
     const host = this.layout.panelsHost;
-    host.dataset.refining = String(this.workerLevels.pending);
-    host.dataset.pictures = String(this.workerPictures);
+    setAttr(host, 'data-refining', String(this.workerLevels.pending));
+    setAttr(host, 'data-pictures', String(this.workerPictures));
     // What reached the page of the finest level: every point, or the screen's share from the worker.
-    host.dataset.drawnPoints = String((data(finest)?.coords.length ?? 0) / 3);
+    setAttr(host, 'data-drawn-points', String((data(finest)?.coords.length ?? 0) / 3));
   }
 
   /**
@@ -286,7 +290,7 @@ class SpaceView implements SpaceViewHandle {
     window.clearTimeout(this.accuracyTimer);
     this.accuracyTimer = 0;
     const { errorTable, errorPlot } = this.layout;
-    errorTable.setAttribute('aria-busy', 'true');
+    setAttr(errorTable, 'aria-busy', 'true');
     const run = (): void => {
       const key = this.geometryFor;
       const steps = computeAccuracySteps(this.state, this.currentGeometry());
