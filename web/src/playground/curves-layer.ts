@@ -5,11 +5,20 @@
 import { canvasSurface } from '../draw/canvas-surface';
 import { drawScene, type Scene } from '../draw/plane';
 import { type AppState, drawnArity } from '../state/state';
+import { setAttr } from '../ui/dom';
+import { LevelsLayer } from './levels-layer';
 import { drawnCounts, type Picture } from './refiner';
 import type { Stage } from './stage';
 import { shownLevel } from './story';
 
-export function drawCurvesOn(stage: Stage, s: AppState, picture: Picture): void {
+/** Per stage, while a point is dragged: the levels' bitmap, for frames in which only the polygon moved. */
+const dragLayers = new WeakMap<Stage, LevelsLayer>();
+
+export function drawCurvesOn(stage: Stage, s: AppState, picture: Picture, dragging = false): void {
+  // Made when a drag starts, forgotten (with its bitmap) when it ends.
+  if (!dragging) dragLayers.delete(stage);
+  else if (!dragLayers.has(stage)) dragLayers.set(stage, new LevelsLayer());
+  const layer = dragLayers.get(stage) ?? null;
   const { canvas, view, width, height } = stage;
   const levels = s.levels;
   const counts = drawnCounts(s, picture.levelData);
@@ -32,15 +41,18 @@ export function drawCurvesOn(stage: Stage, s: AppState, picture: Picture): void 
       compare: picture.compare?.map((l) => l.coords) ?? null,
       catmullRom: s.compare.kind === 'catmull-rom' ? s.shapes : null,
     };
-    drawScene(canvasSurface(ctx), scene);
+    const copied = layer?.draw(ctx, scene, dpr) === true;
+    if (!copied) drawScene(canvasSurface(ctx), scene);
+    // Whether this frame's levels came from the drag's bitmap (tests compare such a frame).
+    setAttr(canvas, 'data-levels-copied', String(copied));
   }
-  canvas.dataset.pointCount = String(counts[levels]);
+  // Written only where they change, like every other attribute a frame of a drag could rewrite.
+  setAttr(canvas, 'data-point-count', String(counts[levels]));
   // What reached the page of the chosen level: every point, or the screen's share from the worker.
-  canvas.dataset.drawnPoints = String(
-    picture.levelData.reduce((n, l) => n + ((l[levels]?.coords.length ?? 0) >> 1), 0),
-  );
+  const drawn = picture.levelData.reduce((n, l) => n + ((l[levels]?.coords.length ?? 0) >> 1), 0);
+  setAttr(canvas, 'data-drawn-points', String(drawn));
   // The world -> screen map, for tests and tools: screen = (x + k wx, y - k wy).
-  stage.svg.attr('data-view', `${view.k},${view.x},${view.y}`);
-  canvas.dataset.levelCounts = counts.join(',');
-  canvas.dataset.level = String(levels);
+  setAttr(stage.svgNode, 'data-view', `${view.k},${view.x},${view.y}`);
+  setAttr(canvas, 'data-level-counts', counts.join(','));
+  setAttr(canvas, 'data-level', String(levels));
 }
