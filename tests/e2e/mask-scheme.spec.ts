@@ -55,13 +55,15 @@ test('the mask in the scaling view: its scaling function and its table at the pa
   await expect(plot).toHaveAttribute('data-curves', '1');
   await expect(plot).toHaveAttribute('data-support', '-3,3');
   await page.goto(`./?view=scaling&tab=mask&${TENSION}&src=mask&pv=1/16`);
-  // w = 1/16 is the binary 4-point scheme: its table has the exact weights 9/16 and -1/16.
-  const cells = await page
-    .getByTestId('user-mask-table')
-    .locator('td')
-    .evaluateAll((els) => els.map((e) => e.getAttribute('data-value')));
-  expect(cells).toContain('9/16');
-  expect(cells).toContain('-1/16');
+  // w = 1/16 is the binary 4-point scheme: its table has the exact weights 9/16 and -1/16 (the
+  // view is built after the page's first frame: the table is waited for, not read at once).
+  const cells = () =>
+    page
+      .getByTestId('user-mask-table')
+      .locator('td')
+      .evaluateAll((els) => els.map((e) => e.getAttribute('data-value')));
+  await expect.poll(cells).toContain('9/16');
+  expect(await cells()).toContain('-1/16');
   expect(errors).toEqual([]);
 });
 

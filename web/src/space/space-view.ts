@@ -10,9 +10,9 @@ import type { RefineService } from '../core/refine-client';
 import { sharedClient } from '../core/refine-pool';
 import { drawingSchemeOf, schemeOf } from '../core/schemes';
 import { setAttr, setProp, setText } from '../ui/dom';
+import { AccuracyRun } from './accuracy-run';
 import { type Controls, createControls } from './controls';
 import { controlEdit, type Edit, pointEdit } from './edits';
-import { renderErrorPlot, renderErrorTable } from './error-readout';
 import {
   computeAccuracySteps,
   computeGeometry,
@@ -76,9 +76,6 @@ export const wasmSchemeFactory: SchemeFactory = (points, arity, mask = null) => 
   };
 };
 
-/** Longest stretch of accuracy work before the page gets a turn. */
-const ACCURACY_SLICE_MS = 12;
-
 class SpaceView implements SpaceViewHandle {
   private state: SpaceViewState;
   private editProblems: string[];
@@ -87,10 +84,6 @@ class SpaceView implements SpaceViewHandle {
   private frame = 0;
   /** Whether the canvases were drawn once (see scheduleDraw). */
   private drawn = false;
-  private accuracyFor = '';
-  /** The geometry whose readout is being computed ('' when none). */
-  private accuracyRunning = '';
-  private accuracyTimer = 0;
   /** True while a control point is dragged: the accuracy readout waits for a pause. */
   private draggingPoint = false;
   private active: boolean;
@@ -100,6 +93,7 @@ class SpaceView implements SpaceViewHandle {
   private readonly controls: Controls;
   private readonly pointTable: PointTable;
   private readonly layout: SpaceLayout;
+  private readonly accuracy: AccuracyRun;
   private readonly resizer: ResizeObserver | null;
   private readonly gestures: GestureHost;
   /** The panels too large for the page, made by the worker; the count of its pictures taken. */
@@ -123,6 +117,7 @@ class SpaceView implements SpaceViewHandle {
       this.apply(pointEdit(this.state, this.currentGeometry().control, index, axis, text)),
     );
     this.layout = spaceLayout(this.controls.element, this.pointTable.element);
+    this.accuracy = new AccuracyRun(this.layout.errorTable, this.layout.errorPlot, () => this.geometryFor);
     this.workerLevels = new WorkerLevels(options.client === undefined ? sharedClient() : options.client, () => {
       this.workerPictures++;
       this.refreshPanels();
@@ -178,7 +173,7 @@ class SpaceView implements SpaceViewHandle {
     else if (this.draggingPoint) {
       this.draggingPoint = false;
       // The run waiting out the drag's pause starts now.
-      this.accuracyRunning = '';
+      this.accuracy.stop();
       this.refreshAccuracy();
     }
   }
@@ -286,43 +281,11 @@ class SpaceView implements SpaceViewHandle {
     return (level) => (large.has(level) ? large.get(level) : page(level));
   }
 
-  /**
-   * The readout is computed a slice at a time (ACCURACY_SLICE_MS, then a pause for the page): tens
-   * of thousands of nearest-point searches would otherwise freeze it for seconds. The previous
-   * table stays, marked busy, until the new one is complete; a newer geometry abandons the run.
-   */
+  /** The accuracy readout of the current geometry (space/accuracy-run.ts). */
   private refreshAccuracy(): void {
-    // A run already going for this geometry goes on (a second render in one task must not restart it).
-    if (this.accuracyFor === this.geometryFor || this.accuracyRunning === this.geometryFor) return;
-    window.clearTimeout(this.accuracyTimer);
-    this.accuracyTimer = 0;
-    this.accuracyRunning = this.geometryFor;
-    const { errorTable, errorPlot } = this.layout;
-    setAttr(errorTable, 'aria-busy', 'true');
-    const run = (): void => {
-      const key = this.geometryFor;
-      if (key !== this.accuracyRunning) return;
-      const steps = computeAccuracySteps(this.state, this.currentGeometry());
-      const slice = (): void => {
-        this.accuracyTimer = 0;
-        if (key !== this.geometryFor) return;
-        const until = performance.now() + ACCURACY_SLICE_MS;
-        let r = steps.next();
-        while (!r.done && performance.now() < until) r = steps.next();
-        if (!r.done) {
-          this.accuracyTimer = window.setTimeout(slice, 0);
-          return;
-        }
-        this.accuracyFor = key;
-        this.accuracyRunning = '';
-        renderErrorTable(errorTable, r.value);
-        renderErrorPlot(errorPlot, r.value);
-        errorTable.removeAttribute('aria-busy');
-      };
-      slice();
-    };
-    // Even the first slice waits for a task of its own: the render that asked for it is long enough.
-    this.accuracyTimer = window.setTimeout(run, this.draggingPoint ? 200 : 0);
+    const key = this.geometryFor;
+    // The steps are made when the run starts, for the state of that moment (the key still holds).
+    this.accuracy.show(key, () => computeAccuracySteps(this.state, this.currentGeometry()), this.draggingPoint);
   }
 
   private projector(canvas: HTMLCanvasElement): Projector {
@@ -383,7 +346,7 @@ class SpaceView implements SpaceViewHandle {
 
   destroy(): void {
     if (this.frame !== 0) cancelAnimationFrame(this.frame);
-    window.clearTimeout(this.accuracyTimer);
+    this.accuracy.stop();
     this.resizer?.disconnect();
     this.layout.root.remove();
   }

@@ -23,8 +23,6 @@ export class Panel {
   private readonly fig3: Fig3Section;
   private readonly readouts = new ReadoutsSection();
   private readonly importer: ImportSection;
-  /** The scheme the facts were last read for (reading them from the core on every change of a drag costs). */
-  private info: { points: number; arity: number; info: SchemeInfo | null } | null = null;
 
   constructor(actions: PlaneActions) {
     this.scheme = new SchemeSection(actions);
@@ -45,7 +43,13 @@ export class Panel {
       const notices = [this.presets, this.compare, this.fig3, this.importer].map((sec) => sec.notice);
       for (const n of [...notices, this.scheme.levelsNotice]) n.set(null);
     }
-    const info = this.infoOf(s.points, s.arity);
+    let info: SchemeInfo | null = null;
+    try {
+      // Kept by core/schemes.ts for the last scheme: a drag asks on every change.
+      info = schemeInfo(s.points, s.arity);
+    } catch {
+      info = null;
+    }
     this.scheme.update(s, info);
     this.presets.update(s);
     this.layers.update(s);
@@ -53,18 +57,5 @@ export class Panel {
     this.fig3.update(s);
     this.readouts.update(s, info);
     this.importer.update(s);
-  }
-
-  private infoOf(points: number, arity: number): SchemeInfo | null {
-    const known = this.info;
-    if (known && known.points === points && known.arity === arity) return known.info;
-    let info: SchemeInfo | null = null;
-    try {
-      info = schemeInfo(points, arity);
-    } catch {
-      info = null;
-    }
-    this.info = { points, arity, info };
-    return info;
   }
 }
