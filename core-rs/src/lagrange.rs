@@ -16,7 +16,9 @@ pub fn lagrange_weights(nodes: &[i64], t_num: i64, t_den: i64) -> Vec<BigRationa
     debug_assert!(t_den > 0);
     (0..nodes.len())
         .map(|j| {
-            weight_product_i128(nodes, j, t_num, t_den).unwrap_or_else(|| weight_by_factors(nodes, j, t_num, t_den))
+            weight_product_i128(nodes, j, t_num, t_den)
+                .or_else(|| weight_u256(nodes, j, t_num, t_den))
+                .unwrap_or_else(|| weight_by_factors(nodes, j, t_num, t_den))
         })
         .collect()
 }
@@ -51,6 +53,86 @@ fn weight_by_factors(nodes: &[i64], j: usize, t_num: i64, t_den: i64) -> BigRati
         (num, den) = (-num, -den);
     }
     BigRational::new_raw(num, den)
+}
+
+/// [`weight_by_factors`] in 256-bit machine arithmetic: the family's weights of up to 12 points at
+/// `a = 1001` have numerators of about 250 bits, products of factors below `2^23`, and a big
+/// integer (an allocation per operation) made them 100 ms of a page's start in wasm. `None` when a
+/// factor is not below `2^32` or a product leaves 256 bits.
+fn weight_u256(nodes: &[i64], j: usize, t_num: i64, t_den: i64) -> Option<BigRational> {
+    let small = |x: i128| u32::try_from(x.unsigned_abs()).ok().filter(|&x| x != 0);
+    let mut num = U256::ONE;
+    let mut negative = false;
+    let mut factors: Vec<u32> = Vec::with_capacity(2 * nodes.len());
+    for (i, &xi) in nodes.iter().enumerate() {
+        if i != j {
+            let f = i128::from(t_num) - i128::from(t_den) * i128::from(xi);
+            if f == 0 {
+                return Some(BigRational::zero());
+            }
+            let gap = i128::from(nodes[j]) - i128::from(xi);
+            negative ^= (f < 0) ^ (gap < 0);
+            num.mul_small(small(f)?)?;
+            factors.push(small(i128::from(t_den))?);
+            factors.push(small(gap)?);
+        }
+    }
+    let mut den = U256::ONE;
+    for f in factors {
+        let g = gcd_u64(u64::from(num.rem_small(f)), u64::from(f)) as u32;
+        num.div_small(g);
+        den.mul_small(f / g)?;
+    }
+    let sign = if negative { num_bigint::Sign::Minus } else { num_bigint::Sign::Plus };
+    Some(BigRational::new_raw(BigInt::from_biguint(sign, num.to_biguint()), BigInt::from(den.to_biguint())))
+}
+
+/// An unsigned 256-bit integer as eight 32-bit limbs, least significant first: only what the
+/// weights need (times, over and modulo a number below `2^32`), in 64-bit steps, which wasm and
+/// every CPU do natively (128-bit division is a slow library call).
+#[derive(Clone, Copy)]
+struct U256([u32; 8]);
+
+impl U256 {
+    const ONE: U256 = U256([1, 0, 0, 0, 0, 0, 0, 0]);
+
+    /// `self *= m`; `None` (and `self` spoilt) when the product leaves 256 bits.
+    fn mul_small(&mut self, m: u32) -> Option<()> {
+        let mut carry = 0u64;
+        for limb in &mut self.0 {
+            let wide = u64::from(*limb) * u64::from(m) + carry;
+            *limb = wide as u32;
+            carry = wide >> 32;
+        }
+        (carry == 0).then_some(())
+    }
+
+    /// `self % d` (`d > 0`).
+    fn rem_small(&self, d: u32) -> u32 {
+        self.0.iter().rev().fold(0u32, |r, &limb| (((u64::from(r) << 32) | u64::from(limb)) % u64::from(d)) as u32)
+    }
+
+    /// `self /= d` (`d > 0`; the remainder is dropped).
+    fn div_small(&mut self, d: u32) {
+        let mut r = 0u64;
+        for limb in self.0.iter_mut().rev() {
+            let wide = (r << 32) | u64::from(*limb);
+            *limb = (wide / u64::from(d)) as u32;
+            r = wide % u64::from(d);
+        }
+    }
+
+    fn to_biguint(self) -> num_bigint::BigUint {
+        num_bigint::BigUint::new(self.0.to_vec())
+    }
+}
+
+/// Greatest common divisor, `gcd(0, b) = b`.
+fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
+    while a != 0 {
+        (a, b) = (b % a, a);
+    }
+    b
 }
 
 /// Greatest common divisor, `gcd(0, b) = b`.
@@ -162,10 +244,26 @@ mod tests {
                             None => assert!(points > 7, "N={points} a={a} l={l} j={j} overflowed i128"),
                         }
                         assert_eq!(parts(&weight_by_factors(&nodes, j, l, a)), parts(&big), "N={points} a={a} l={l}");
+                        let wide = weight_u256(&nodes, j, l, a).expect("the family fits 256 bits");
+                        assert_eq!(parts(&wide), parts(&big), "N={points} a={a} l={l} (256 bits)");
                     }
                 }
             }
         }
+    }
+
+    #[test]
+    fn huge_nodes_and_parameters_leave_the_machine_paths() {
+        // Factors of 2^80 and more fit neither path: the big-integer reduction answers, exactly.
+        let nodes = [-(1i64 << 40), 0, 1 << 40, 3 << 40];
+        let (t_num, t_den) = (3, (1i64 << 40) + 1);
+        for j in 0..nodes.len() {
+            assert!(weight_u256(&nodes, j, t_num, t_den).is_none());
+            let big = weight_big(&nodes, j, t_num, t_den);
+            assert_eq!(lagrange_weights(&nodes, t_num, t_den)[j], big);
+        }
+        let sum: BigRational = lagrange_weights(&nodes, t_num, t_den).into_iter().sum();
+        assert_eq!(sum, BigRational::one());
     }
 
     #[test]

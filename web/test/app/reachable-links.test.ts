@@ -234,7 +234,9 @@ describe('the app’s own links', () => {
       }),
       { numRuns: 300 },
     );
-  });
+    // 300 sequences of up to 30 moves: 1.5 s alone, over 5 s beside the other test files on a
+    // loaded 2-core machine. The limit is for a hang, not a measure of speed.
+  }, 60_000);
 
   it('reload the points at ±1e9 and the box the app fits around them (not only decoded states)', async () => {
     const store = new Store(DEFAULT_STATE);
