@@ -14,13 +14,17 @@ use num_traits::{One, Signed, ToPrimitive, Zero};
 /// only division is the final one.
 pub fn lagrange_weights(nodes: &[i64], t_num: i64, t_den: i64) -> Vec<BigRational> {
     debug_assert!(t_den > 0);
-    (0..nodes.len())
-        .map(|j| {
-            weight_product_i128(nodes, j, t_num, t_den)
-                .or_else(|| weight_u256(nodes, j, t_num, t_den))
-                .unwrap_or_else(|| weight_by_factors(nodes, j, t_num, t_den))
-        })
-        .collect()
+    // Up to 7 nodes one i128 quotient is quickest; beyond, its numbers near 2^127 make the final
+    // gcd slow (a 128-bit division per step) and the 256-bit path wins.
+    let i128_first = nodes.len() <= 7;
+    let weight = |j: usize| {
+        let quick = if i128_first { weight_product_i128(nodes, j, t_num, t_den) } else { None };
+        quick
+            .or_else(|| weight_u256(nodes, j, t_num, t_den))
+            .or_else(|| weight_product_i128(nodes, j, t_num, t_den))
+            .unwrap_or_else(|| weight_by_factors(nodes, j, t_num, t_den))
+    };
+    (0..nodes.len()).map(weight).collect()
 }
 
 /// The weight with a big-integer numerator, reduced without a big-integer gcd: the denominator
@@ -77,8 +81,17 @@ fn weight_u256(nodes: &[i64], j: usize, t_num: i64, t_den: i64) -> Option<BigRat
             factors.push(small(gap)?);
         }
     }
-    let mut den = U256::ONE;
+    // The reduction holds for any split of the denominator into factors: grouping them into
+    // products below 2^32 takes a third of the steps.
+    let mut chunks: Vec<u32> = Vec::with_capacity(factors.len());
     for f in factors {
+        match chunks.last_mut() {
+            Some(last) if u64::from(*last) * u64::from(f) <= u64::from(u32::MAX) => *last *= f,
+            _ => chunks.push(f),
+        }
+    }
+    let mut den = U256::ONE;
+    for f in chunks {
         let g = gcd_u64(u64::from(num.rem_small(f)), u64::from(f)) as u32;
         num.div_small(g);
         den.mul_small(f / g)?;
