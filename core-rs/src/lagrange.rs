@@ -10,8 +10,10 @@ use num_traits::{One, Signed, ToPrimitive, Zero};
 /// Exact Lagrange weights `L_j(t)` on the integer `nodes` at `t = t_num / t_den` (`t_den > 0`).
 ///
 /// The nodes must be distinct. With `t` written as `t_num / t_den`, each weight is the integer
-/// quotient `prod_{i != j} (t_num - t_den x_i) / (t_den^(M-1) prod_{i != j} (x_j - x_i))`, so the
-/// only division is the final one.
+/// quotient `prod_{i != j} (t_num - t_den x_i) / (t_den^(M-1) prod_{i != j} (x_j - x_i))`, in
+/// lowest terms. It is computed in the smallest arithmetic that holds it (one `i128` quotient,
+/// 256 bits, else big integers), always to the same exact value: a mask of `a = 1001` has up to
+/// 12,000 weights, and a page waits for them.
 pub fn lagrange_weights(nodes: &[i64], t_num: i64, t_den: i64) -> Vec<BigRational> {
     debug_assert!(t_den > 0);
     // Up to 7 nodes one i128 quotient is quickest; beyond, its numbers near 2^127 make the final
