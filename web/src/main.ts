@@ -5,7 +5,6 @@ import './analysis/analysis.css';
 import { mountAnalysisPanel } from './analysis';
 import { copyLink } from './app/copy-link';
 import { linkOf as fullLink, plainLink, readLink } from './app/link';
-import { afterNextFrame, nextTask } from './app/tasks';
 import { urlSync } from './app/url-sync';
 import { viewSwitcher } from './app/view-switcher';
 import { mountEmbedChrome, SharePanel, showLocks } from './classroom';
@@ -17,7 +16,8 @@ import { Panel, PlaneActions, Playground } from './playground';
 import { pinLocked } from './state/locks';
 import { type AppState, keepStory } from './state/state';
 import { Store } from './state/store';
-import { dismissibleNotice, h, loadCoreOrExplain } from './ui/dom';
+import { dismissibleNotice, h, loadCoreOrExplain, setAttr } from './ui/dom';
+import { nextTask, pageRendered } from './ui/tasks';
 
 /**
  * The part of a link after the page's path that reproduces a state: the plain query at once when
@@ -32,7 +32,7 @@ const linkOf = (s: AppState): string | Promise<string> => {
 /** The body's marks for the CSS: an embedded page, and which view is shown. */
 function markPage(s: AppState): void {
   document.body.classList.toggle('embed', s.embed);
-  document.body.dataset.view = s.view;
+  setAttr(document.body, 'data-view', s.view);
 }
 
 /** The views in `container` behind the header's switcher; the 2D playground, built when first shown, comes first. */
@@ -102,26 +102,22 @@ async function main(): Promise<void> {
     dismissibleNotice(notices, title, parsed.ignored);
   }
 
-  const showView = (s: AppState): void => {
-    markPage(s);
-    shown.show(s);
-  };
   // The page's marks are set at once: the layout does not wait for the view.
   markPage(store.get());
   let lastView = store.get().view;
   store.subscribe((s) => {
+    markPage(s);
     if (s.view !== lastView) {
       lastView = s.view;
-      showView(s);
+      shown.show(s);
     }
     panel.update(s);
     exportPanel.update(s);
     share.update();
     updateEmbed(s);
-    document.body.classList.toggle('embed', s.embed);
     sync.schedule();
   });
-  // The rest of the start, a task each (app/tasks.ts): the side panel's contents (the scheme's
+  // The rest of the start, a task each (ui/tasks.ts): the side panel's contents (the scheme's
   // table and readouts: 30 ms for a = 1001); the design panel; the shown view, once the shell is
   // laid out; the link's first write (history.replaceState took 15 ms under load).
   await nextTask();
@@ -131,8 +127,8 @@ async function main(): Promise<void> {
 
   await nextTask();
   mountDesignPanel(design, store, actions);
-  await afterNextFrame();
-  showView(store.get());
+  await pageRendered();
+  shown.show(store.get());
   await nextTask();
   void sync.flush();
 }

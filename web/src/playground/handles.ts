@@ -8,6 +8,7 @@ import { HANDLE_RADIUS } from '../draw/styles';
 import type { AppState, Pt } from '../state/state';
 import { setAttr } from '../ui/dom';
 import { formatCoordinate } from '../ui/format';
+import { afterNextFrame } from '../ui/tasks';
 import type { PointRef } from './editor';
 import { handleBatch, NEW_HANDLES_PER_TASK } from './handle-batch';
 import type { GSel } from './stage';
@@ -172,8 +173,8 @@ export function renderHandles(
  * leave their style and layout to one). The newest state and host win.
  */
 export class HandleLayer {
-  private frame = 0;
-  private timer: ReturnType<typeof setTimeout> | null = null;
+  /** Cancels the batch waiting for the next frame. */
+  private cancelNext: () => void = () => undefined;
   private todo: { s: AppState; host: HandleHost } | null = null;
   /** The drawing the existing circles show. */
   private applied: { s: AppState; host: HandleHost } | null = null;
@@ -196,19 +197,14 @@ export class HandleLayer {
   }
 
   private readonly step = (): void => {
-    cancelAnimationFrame(this.frame);
-    if (this.timer !== null) clearTimeout(this.timer);
-    this.frame = 0;
-    this.timer = null;
+    this.cancelNext();
+    this.cancelNext = () => undefined;
     const todo = this.todo;
     if (!todo) return;
     const later = this.applied === todo;
     this.applied = todo;
     if (renderHandles(this.g, todo.s, todo.host, NEW_HANDLES_PER_TASK, later)) this.todo = null;
-    else
-      this.frame = requestAnimationFrame(() => {
-        this.timer = setTimeout(this.step, 0);
-      });
+    else this.cancelNext = afterNextFrame(this.step);
     setAttr(this.g.node() as SVGGElement, 'data-pending', String(this.pending));
   };
 }

@@ -1,7 +1,7 @@
 // The control points as a table of x, y, z fields. Text fields, not number fields, so that a typo
 // reaches the view and is explained (a number field would silently turn it into "").
 
-import { tableHead } from '../ui/dom';
+import { setProp, tableHead } from '../ui/dom';
 import { formatCoordinate } from '../ui/format';
 
 export { formatCoordinate };
@@ -62,8 +62,7 @@ export function createPointTable(onEdit: PointEdit): PointTable {
   /** Writes the latest values into the fields from index `from` on. */
   function fill(from: number): void {
     for (let k = from; k < inputs.length; k++) {
-      const text = formatCoordinate(latest[k]);
-      if (inputs[k].value !== text) inputs[k].value = text;
+      setProp(inputs[k], 'value', formatCoordinate(latest[k]));
     }
   }
 
