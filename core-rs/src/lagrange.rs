@@ -28,37 +28,28 @@ pub fn lagrange_weights(nodes: &[i64], t_num: i64, t_den: i64) -> Vec<BigRationa
     };
     (0..nodes.len()).map(weight).collect()
 }
-
-/// The weight with a big-integer numerator, reduced without a big-integer gcd: the denominator
-/// `t_den^(M-1) prod (x_j - x_i)` is a product of machine-sized factors, and dividing out
-/// `gcd(num, f)` factor by factor leaves `num / gcd(num, den)` (for each prime `p` the steps take
-/// `min(v_p(num), v_p(den))` in all). Each step is a big number modulo or over a small one.
-fn weight_by_factors(nodes: &[i64], j: usize, t_num: i64, t_den: i64) -> BigRational {
-    let mut num = BigInt::one();
-    let mut factors: Vec<i128> = Vec::with_capacity(2 * nodes.len());
+/// The weight as one quotient of two products in machine integers, reduced once at the end: the
+/// quickest path, for all the family's schemes of up to 7 points at `a = 1001`. `None` on an
+/// overflow.
+fn weight_product_i128(nodes: &[i64], j: usize, t_num: i64, t_den: i64) -> Option<BigRational> {
+    let mut num = 1i128;
+    let mut den = i128::from(t_den).checked_pow(nodes.len().saturating_sub(1) as u32)?;
     for (i, &xi) in nodes.iter().enumerate() {
         if i != j {
-            let f = i128::from(t_num) - i128::from(t_den) * i128::from(xi);
-            if f == 0 {
-                return BigRational::zero();
-            }
-            num *= f;
-            factors.push(i128::from(t_den));
-            factors.push(i128::from(nodes[j]) - i128::from(xi));
+            num = num.checked_mul(i128::from(t_num) - i128::from(t_den) * i128::from(xi))?;
+            den = den.checked_mul(i128::from(nodes[j]) - i128::from(xi))?;
         }
     }
-    let mut den = BigInt::one();
-    for f in factors {
-        let size = f.unsigned_abs();
-        let rest = (&num % size).magnitude().to_u128().unwrap_or(0);
-        let g = gcd_u128(rest, size);
-        num /= g;
-        den *= f / g as i128;
+    if num == 0 {
+        return Some(BigRational::zero());
     }
-    if den.is_negative() {
-        (num, den) = (-num, -den);
+    // At most the smaller magnitude: it leaves i128 only when both are 2^127.
+    let g = i128::try_from(gcd(num.unsigned_abs(), den.unsigned_abs())).ok()?;
+    let (mut num, mut den) = (num / g, den / g);
+    if den < 0 {
+        (num, den) = (num.checked_neg()?, den.checked_neg()?);
     }
-    BigRational::new_raw(num, den)
+    Some(BigRational::new_raw(BigInt::from(num), BigInt::from(den)))
 }
 
 /// [`weight_by_factors`] in 256-bit machine arithmetic: the family's weights of up to 12 points at
@@ -94,7 +85,7 @@ fn weight_u256(nodes: &[i64], j: usize, t_num: i64, t_den: i64) -> Option<BigRat
     }
     let mut den = U256::ONE;
     for f in chunks {
-        let g = gcd_u64(u64::from(num.rem_small(f)), u64::from(f)) as u32;
+        let g = gcd(u64::from(num.rem_small(f)), u64::from(f)) as u32;
         num.div_small(g);
         den.mul_small(f / g)?;
     }
@@ -142,17 +133,42 @@ impl U256 {
     }
 }
 
-/// Greatest common divisor, `gcd(0, b) = b`.
-fn gcd_u64(mut a: u64, mut b: u64) -> u64 {
-    while a != 0 {
-        (a, b) = (b % a, a);
+/// The weight with a big-integer numerator, reduced without a big-integer gcd: the denominator
+/// `t_den^(M-1) prod (x_j - x_i)` is a product of machine-sized factors, and dividing out
+/// `gcd(num, f)` factor by factor leaves `num / gcd(num, den)` (for each prime `p` the steps take
+/// `min(v_p(num), v_p(den))` in all). Each step is a big number modulo or over a small one.
+fn weight_by_factors(nodes: &[i64], j: usize, t_num: i64, t_den: i64) -> BigRational {
+    let mut num = BigInt::one();
+    let mut factors: Vec<i128> = Vec::with_capacity(2 * nodes.len());
+    for (i, &xi) in nodes.iter().enumerate() {
+        if i != j {
+            let f = i128::from(t_num) - i128::from(t_den) * i128::from(xi);
+            if f == 0 {
+                return BigRational::zero();
+            }
+            num *= f;
+            factors.push(i128::from(t_den));
+            factors.push(i128::from(nodes[j]) - i128::from(xi));
+        }
     }
-    b
+    let mut den = BigInt::one();
+    for f in factors {
+        let size = f.unsigned_abs();
+        let rest = (&num % size).magnitude().to_u128().unwrap_or(0);
+        let g = gcd(rest, size);
+        num /= g;
+        den *= f / g as i128;
+    }
+    if den.is_negative() {
+        (num, den) = (-num, -den);
+    }
+    BigRational::new_raw(num, den)
 }
 
-/// Greatest common divisor, `gcd(0, b) = b`.
-fn gcd_u128(mut a: u128, mut b: u128) -> u128 {
-    while a != 0 {
+/// Greatest common divisor by Euclid's algorithm, `gcd(0, b) = b`: for `u64` (native in wasm)
+/// and for `u128` (the i128 quotient and the big-integer path).
+fn gcd<T: Copy + PartialEq + Default + std::ops::Rem<Output = T>>(mut a: T, mut b: T) -> T {
+    while a != T::default() {
         (a, b) = (b % a, a);
     }
     b
@@ -175,38 +191,6 @@ fn weight_big(nodes: &[i64], j: usize, t_num: i64, t_den: i64) -> BigRational {
     } else {
         BigRational::new(num, den)
     }
-}
-
-/// The weight as one quotient of two products in machine integers, reduced once at the end: the
-/// quickest path, for all the family's schemes of up to 7 points at `a = 1001`. `None` on an
-/// overflow.
-fn weight_product_i128(nodes: &[i64], j: usize, t_num: i64, t_den: i64) -> Option<BigRational> {
-    let mut num = 1i128;
-    let mut den = i128::from(t_den).checked_pow(nodes.len().saturating_sub(1) as u32)?;
-    for (i, &xi) in nodes.iter().enumerate() {
-        if i != j {
-            num = num.checked_mul(i128::from(t_num) - i128::from(t_den) * i128::from(xi))?;
-            den = den.checked_mul(i128::from(nodes[j]) - i128::from(xi))?;
-        }
-    }
-    if num == 0 {
-        return Some(BigRational::zero());
-    }
-    let g = gcd_i128(num, den)?;
-    let (mut num, mut den) = (num / g, den / g);
-    if den < 0 {
-        (num, den) = (num.checked_neg()?, den.checked_neg()?);
-    }
-    Some(BigRational::new_raw(BigInt::from(num), BigInt::from(den)))
-}
-
-/// Greatest common divisor of two nonzero integers, positive (`None` if it is `2^127`).
-fn gcd_i128(a: i128, b: i128) -> Option<i128> {
-    let (mut a, mut b) = (a.unsigned_abs(), b.unsigned_abs());
-    while b != 0 {
-        (a, b) = (b, a % b);
-    }
-    i128::try_from(a).ok()
 }
 
 /// Floating-point Lagrange weights on the nodes `0 ..= count - 1` at `t = s / a`, into `out`.
