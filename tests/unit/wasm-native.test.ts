@@ -16,10 +16,23 @@ describe('wasm core in Node', () => {
     [6, 4, 3, 2, false],
     [11, 3, 1, 2, true],
   ];
-  for (const [points, arity, dim, levels, closed] of cases) {
+  // Polygons long enough for the composite passes' interior kernels (the wrap and the ends are
+  // the rest): the folded kernels (schemes of 4 points or more) go over a block's rows in another
+  // order in wasm than natively (core-rs/src/refine/mirror.rs), and must still make the same bits.
+  const composite: [number, number, number, number, boolean, number][] = [
+    [5, 3, 3, 4, true, 40],
+    [4, 2, 2, 7, true, 40],
+    [6, 3, 1, 3, true, 40],
+    [5, 3, 4, 3, true, 40],
+    [7, 3, 3, 2, false, 60],
+    [12, 2, 3, 3, true, 40],
+  ];
+  for (const [points, arity, dim, levels, closed, n] of [
+    ...cases.map(([p, a, d, l, c]): [number, number, number, number, boolean, number] => [p, a, d, l, c, 7]),
+    ...composite,
+  ]) {
     const topology = closed ? 'closed' : 'open';
-    it(`refines like the native core: N=${points} a=${arity} dim=${dim} L=${levels} ${topology}`, () => {
-      const n = 7;
+    it(`refines like the native core: N=${points} a=${arity} dim=${dim} L=${levels} ${topology} n=${n}`, () => {
       const coords = new Float64Array(n * dim).map((_, i) => Math.sin(1.7 * i) * 10 + i * 0.01);
       const scheme = new Scheme(points, arity);
       const wasm = scheme.refine(coords, dim, levels, closed);

@@ -1,5 +1,6 @@
 //! Composite rules: `K` levels of refinement as one pass of the iterated mask.
 
+use super::mirror::Folded;
 use super::stencils::Stencils;
 use crate::mask::Mask;
 use wide::f64x2;
@@ -32,6 +33,9 @@ pub(super) struct Composite {
     /// Points read by each segment's window.
     pub(super) taps: usize,
     pub(super) segments: Vec<Segment>,
+    /// The rule folded by its mirror symmetry (half the products), when the scheme is symmetric
+    /// and interpolatory: the kernels use it instead of the segments.
+    pub(super) folded: Option<Folded>,
     /// Coarse intervals at the left and right ends of an open polyline that the one-sided end
     /// rules reach within `K` levels; they are refined level by level.
     pub(super) open_ends: [usize; 2],
@@ -135,8 +139,9 @@ pub(super) fn composites(mask: &Mask, single: &Stencils, points: usize) -> Vec<C
             .filter(|&(_, count, _)| count > 0)
             .map(|(first, count, shift)| Segment::new(&padded, width, first, count, shift, taps))
             .collect();
+        let folded = Folded::new(&padded, rows, width);
         let (open_ends, open_sub) = open_margins(single, levels, lo, width, points);
-        out.push(Composite { levels, stencils, lo, width, taps, segments, open_ends, open_sub });
+        out.push(Composite { levels, stencils, lo, width, taps, segments, folded, open_ends, open_sub });
     }
     out
 }

@@ -1,9 +1,11 @@
 //! The composite kernels against a plain scalar reference, bit for bit: every dimension (the
 //! pair, single and three-coordinate layouts), every segment size (odd and even row counts,
-//! whole and partial blocks of rows), with zero and negative-zero coordinates, closed and open.
+//! whole and partial blocks of rows), with zero and negative-zero coordinates, closed and open;
+//! the folded kernels (mirror pairs of rows, [`super::mirror`]) and the direct ones alike.
 
 use super::composite::Composite;
 use super::kernels::interior_composite;
+use super::mirror::{interior_folded_by, MIN_FOLDED_WIDTH, PASS_PER_PAIR};
 use super::*;
 
 /// The sum the kernels make for one row: the weights of the segment's window (zeros where the
@@ -23,8 +25,52 @@ fn reference_row(weights: &[f64], points: &[f64], dim: usize, d: usize) -> f64 {
     }
 }
 
+/// Row `r` of the rule padded to its whole window (zeros where it has no tap).
+fn padded_row(c: &Composite, r: usize) -> Vec<f64> {
+    let row = &c.stencils.rows[r];
+    (c.lo..c.lo + c.width as i64)
+        .map(|j| usize::try_from(j - row.offset).ok().and_then(|t| row.weights.get(t)).copied().unwrap_or(0.0))
+        .collect()
+}
+
+/// All new points of every coarse `k` in `ks` as the folded kernel makes them: for a row `r`
+/// and its mirror `a^K - r`, `A +- B` with `A = sum_t alpha_t s_t`, `B = sum_t beta_t d_t` (one
+/// running sum each from `t = 0`), `alpha_t, beta_t = (w_r[t] +- w_r[W-1-t]) / 2`,
+/// `s_t, d_t = p_t +- p_{W-1-t}`; the middle row of an even `a^K` is `A + B` with `beta = 0`.
+fn folded_reference(c: &Composite, src: &[f64], dim: usize, ks: std::ops::Range<usize>) -> Vec<f64> {
+    let (rows, width) = (c.rows(), c.width);
+    let half = width / 2;
+    let mut out = vec![f64::NAN; ks.end * rows * dim];
+    for k in ks {
+        let at = |r: usize, d: usize| (k * rows + r) * dim + d;
+        out[at(0, 0)..at(1, 0)].copy_from_slice(&src[k * dim..(k + 1) * dim]);
+        let first = (k as i64 + c.lo) as usize;
+        let p = |t: usize, d: usize| src[(first + t) * dim + d];
+        for r in 1..=rows / 2 {
+            let w = padded_row(c, r);
+            for d in 0..dim {
+                let (mut a, mut b) = (0.0, 0.0);
+                for t in 0..half {
+                    let (alpha, beta) = ((w[t] + w[width - 1 - t]) * 0.5, (w[t] - w[width - 1 - t]) * 0.5);
+                    let (sum, diff) = (p(t, d) + p(width - 1 - t, d), p(t, d) - p(width - 1 - t, d));
+                    a = if t == 0 { alpha * sum } else { a + alpha * sum };
+                    b = if t == 0 { beta * diff } else { b + beta * diff };
+                }
+                out[at(r, d)] = a + b;
+                if rows - r != r {
+                    out[at(rows - r, d)] = a - b;
+                }
+            }
+        }
+    }
+    out
+}
+
 /// All `a^K` new points of every coarse `k` in `ks`, written as `interior_composite` writes them.
 fn reference(c: &Composite, src: &[f64], dim: usize, ks: std::ops::Range<usize>) -> Vec<f64> {
+    if c.folded.is_some() {
+        return folded_reference(c, src, dim, ks);
+    }
     let rows = c.rows();
     let mut out = vec![f64::NAN; ks.end * rows * dim];
     for k in ks {
@@ -83,15 +129,24 @@ fn check<const D: usize>(c: &Composite, label: &str) {
         let want = reference(c, &src, D, ks.clone());
         let mut got = vec![f64::NAN; want.len()];
         interior_composite::<D>(c, &src, &mut got, ks.clone());
+        let mut outputs = vec![("", got)];
+        if let Some(f) = &c.folded {
+            // The passes of the other target (one per coordinate pair in wasm, one natively).
+            let mut other = vec![f64::NAN; want.len()];
+            interior_folded_by::<D, { !PASS_PER_PAIR }>(c, f, &src, &mut other, ks.clone());
+            outputs.push((" (the other target's passes)", other));
+        }
         let from = ks.start * c.rows() * D;
-        let same = want[from..].iter().zip(&got[from..]).position(|(p, q)| p.to_bits() != q.to_bits());
-        assert_eq!(
-            same,
-            None,
-            "{label} D={D} K={} n={n}: {:?}",
-            c.levels,
-            same.map(|i| (want[from + i], got[from + i]))
-        );
+        for (passes, got) in outputs {
+            let same = want[from..].iter().zip(&got[from..]).position(|(p, q)| p.to_bits() != q.to_bits());
+            assert_eq!(
+                same,
+                None,
+                "{label}{passes} D={D} K={} n={n}: {:?}",
+                c.levels,
+                same.map(|i| (want[from + i], got[from + i]))
+            );
+        }
     }
 }
 
@@ -100,12 +155,18 @@ fn composite_kernels_match_the_scalar_sums_bit_for_bit() {
     let schemes = (2u32..=7).flat_map(|n| (2u32..=6).map(move |a| (n, a)));
     for (n, a) in schemes.filter(|&(n, a)| Scheme::new(n, a).is_ok()) {
         let r = Refiner::new(&Scheme::new(n, a).unwrap());
-        for c in r.composites() {
-            let label = format!("N={n} a={a}");
-            check::<1>(c, &label);
-            check::<2>(c, &label);
-            check::<3>(c, &label);
-            check::<4>(c, &label);
+        for folded in r.composites() {
+            // Every scheme of the family is symmetric and interpolatory: its rules fold where
+            // the window is wide enough. The direct kernels (for the others and for other masks)
+            // are checked on the same rules, unfolded.
+            assert_eq!(folded.folded.is_some(), folded.width >= MIN_FOLDED_WIDTH, "N={n} a={a} K={}", folded.levels);
+            let direct = Composite { folded: None, ..folded.clone() };
+            for (c, label) in [(folded, format!("N={n} a={a} folded")), (&direct, format!("N={n} a={a} direct"))] {
+                check::<1>(c, &label);
+                check::<2>(c, &label);
+                check::<3>(c, &label);
+                check::<4>(c, &label);
+            }
         }
     }
 }

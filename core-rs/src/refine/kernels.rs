@@ -3,8 +3,11 @@
 //!
 //! Every path sums in the order `((0 + w_0 p_0) + w_1 p_1) + ...` (or, in the composite
 //! kernels, as two interleaved sums), so that equal inputs round alike wherever they are made.
+//! The composite rules of symmetric interpolatory schemes take the folded kernel instead
+//! ([`super::mirror`]: half the products, its own fixed order).
 
 use super::composite::{Composite, Segment};
+use super::mirror::interior_folded;
 use super::stencils::Stencils;
 use wide::f64x2;
 
@@ -27,6 +30,9 @@ pub(super) fn interior_composite<const D: usize>(
     dst: &mut [f64],
     ks: std::ops::Range<usize>,
 ) {
+    if let Some(folded) = &c.folded {
+        return interior_folded::<D>(c, folded, src, dst, ks);
+    }
     match c.taps {
         1 => interior_block::<D, 1>(c, src, dst, ks),
         2 => interior_block::<D, 2>(c, src, dst, ks),

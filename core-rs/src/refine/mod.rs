@@ -27,6 +27,7 @@ mod exact;
 mod kernel_tests;
 mod kernels;
 mod levels;
+mod mirror;
 mod phantom;
 mod stencils;
 #[cfg(test)]
