@@ -137,3 +137,20 @@ fn largest_arity_with_eleven_points_is_exact() {
     assert_eq!(sum_rule_order(&mask), 11);
     assert_eq!(Scheme::new(11, 1002).unwrap_err(), Error::UnsupportedArity { arity: 1002, max: MAX_ARITY });
 }
+
+/// Found by `user_masks_never_panic`: a one-tap mask whose tap lies left of its own coarse point
+/// (`arity 6`, `first = -1`) planned open refinements whose blocks started after their source,
+/// and the block count wrapped below zero ("attempt to multiply with overflow" in phantom.rs).
+#[test]
+fn a_one_tap_mask_left_of_its_point_refines_open_polylines() {
+    let mask = Mask::parse(6, &["6"], Some(-1)).unwrap();
+    let refiner = Refiner::from_mask(&mask);
+    for levels in 0..4 {
+        let r = refiner.refine(&[0.0, 1.0, 0.25], 1, levels, Topology::Open);
+        let fine = match &r {
+            Ok(out) => Some(out.len() as u128) == refiner.output_count(3, levels, Topology::Open),
+            Err(e) => matches!(e, Error::OutOfRange { .. } | Error::OverBudget { .. }),
+        };
+        assert!(fine, "levels {levels}: {r:?}");
+    }
+}

@@ -114,10 +114,16 @@ impl Refiner {
         let a = self.stencils.arity as i128;
         let composite = self.open_mask_composite(levels);
         let singles = levels - composite.map_or(0, |c| c.levels);
-        let single = (a, i128::from(self.stencils.min_offset()), i128::from(self.stencils.max_offset()));
-        let mut passes = vec![single; singles as usize];
+        // A block's window is widened to take in its own coarse point: the kernels index a block
+        // and its window from the same start, so a window wholly right of it (a mask whose taps
+        // all lie left of their point, as `arity 6, first = -1, [6]`) would start after the
+        // block and its offset wrap below zero. The extra point read is a phantom at most.
+        let reach = |lo: i64, hi: i64| (i128::from(lo).min(0), i128::from(hi).max(0));
+        let (lo, hi) = reach(self.stencils.min_offset(), self.stencils.max_offset());
+        let mut passes = vec![(a, lo, hi); singles as usize];
         if let Some(c) = composite {
-            passes.push((c.rows() as i128, i128::from(c.lo), i128::from(c.lo) + c.width as i128 - 1));
+            let (lo, hi) = reach(c.lo, c.lo + c.width as i64 - 1);
+            passes.push((c.rows() as i128, lo, hi));
         }
         let window = window(&self.mask, n, levels)?;
         let mut need = (window.0, window.0.checked_add(i128::try_from(window.1).ok()?)? - 1);

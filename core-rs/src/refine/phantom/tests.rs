@@ -222,9 +222,18 @@ fn chaikin_open_curve_is_the_limit_of_the_extended_polygon() {
 }
 
 /// The refiner (kernels, composite passes, planned phantoms) makes the reference's points.
+/// Masks whose taps lie all to one side of their point: the blocks' windows do not contain them.
+fn shifted_masks() -> Vec<Mask> {
+    vec![
+        Mask::parse(6, &["6"], Some(-1)).unwrap(),
+        Mask::parse(2, &["1/2", "1", "1/2"], Some(2)).unwrap(),
+        Mask::parse(3, &["1/3", "2/3", "1", "2/3", "1/3"], Some(-7)).unwrap(),
+    ]
+}
+
 #[test]
 fn the_refiner_makes_the_reference_points() {
-    for mask in masks() {
+    for mask in masks().into_iter().chain(shifted_masks()) {
         for composite in [true, false] {
             let r = Refiner::from_mask(&mask).with_composite_levels(composite);
             for (n, dim) in [(2usize, 2usize), (3, 1), (5, 3), (11, 2), (4, 4)] {
