@@ -83,8 +83,9 @@ pub struct Refiner {
     memory_limit: u64,
     /// Largest `sum_j |w_j|` over the interior rows: how much one level can grow a coordinate.
     interior_growth: f64,
-    /// The same over the one-sided end stencils of open polylines with `N` points.
-    end_growth: f64,
+    /// The same over the one-sided end stencils of open polylines with `N` points, made at the
+    /// first open request (`N a` Lagrange rows: 30 ms of a page's task at 12 points, a = 1000).
+    end_growth: OnceLock<f64>,
     /// The mask, kept to build the composite rules when a request first needs them.
     mask: Mask,
     /// Rules for `2, 3, ...` levels in one pass, while `a^K` stays small (see [`Composite`]);
@@ -97,12 +98,19 @@ pub struct Refiner {
 impl Refiner {
     /// A refiner for a scheme of the family; both topologies are available.
     pub fn new(scheme: &Scheme) -> Refiner {
-        let mask = Mask::from_scheme(scheme);
+        Refiner::with_mask(scheme, Mask::from_scheme(scheme))
+    }
+
+    /// The refiner of [`Refiner::new`] from the scheme's mask made already ([`Mask::from_scheme`]):
+    /// a caller that keeps the mask makes it once (it is half the time of `new` at large arity),
+    /// and may make it in a step of its own. `mask` must be `scheme`'s.
+    pub fn with_mask(scheme: &Scheme, mask: Mask) -> Refiner {
+        debug_assert_eq!(mask.arity(), scheme.arity(), "the mask of another scheme");
         let stencils = Stencils::from_mask(&mask);
         let points = scheme.points() as usize;
         Refiner {
             interior_growth: row_growth(&stencils),
-            end_growth: end_growth(points, stencils.arity),
+            end_growth: OnceLock::new(),
             mask,
             composites: OnceLock::new(),
             use_composites: true,
@@ -120,7 +128,7 @@ impl Refiner {
         let stencils = Stencils::from_mask(mask);
         Refiner {
             interior_growth: row_growth(&stencils),
-            end_growth: 0.0,
+            end_growth: OnceLock::new(),
             mask: mask.clone(),
             composites: OnceLock::new(),
             use_composites: true,
@@ -261,7 +269,10 @@ impl Refiner {
             (Topology::Open, Some(points)) if n < points => {
                 (self.interior_growth.max(end_growth(n, self.stencils.arity)), 1.0)
             }
-            (Topology::Open, Some(_)) => (self.interior_growth.max(self.end_growth), 1.0),
+            (Topology::Open, Some(points)) => {
+                let ends = *self.end_growth.get_or_init(|| end_growth(points, self.stencils.arity));
+                (self.interior_growth.max(ends), 1.0)
+            }
             (Topology::Open, None) => {
                 let plan = self.open_mask_plan(n, levels);
                 (self.interior_growth, plan.map_or(f64::INFINITY, |p| self.phantom_growth(&p, n)))

@@ -159,6 +159,20 @@ fn huge_coordinates_are_refused_not_overflowed() {
 }
 
 #[test]
+fn the_end_rules_bound_is_made_at_the_first_open_request() {
+    // `N a` one-sided Lagrange rows: 30 ms of a page's task at 12 points, a = 1000, for closed curves
+    // that never use them.
+    let r = refiner(12, 1000);
+    let pts: Vec<f64> = (0..24).map(f64::from).collect();
+    r.refine_closed(&pts, 2, 1).unwrap();
+    assert!(r.end_growth.get().is_none());
+    r.refine_open(&pts, 2, 1).unwrap();
+    let made = *r.end_growth.get().expect("made by the open request");
+    assert_eq!(made, end_growth(12, 1000));
+    assert!(made > 1.0);
+}
+
+#[test]
 fn budget_is_checked_before_allocating() {
     let r = refiner(3, 3);
     let e = r.refine_closed(&SQUARE, 2, 14).unwrap_err();

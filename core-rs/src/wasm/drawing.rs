@@ -7,7 +7,8 @@ use crate::{Refiner, Workspace};
 use wasm_bindgen::prelude::*;
 
 /// The drawing calls `Scheme` and `UserMask` both export, written once: each converts its
-/// arguments through [`Drawing`] (or the type's own `stencil`) and converts back. Open polylines
+/// arguments through [`Drawing`] (reached by the type's own `drawing()` and `drawing_mut()`, which
+/// may make it first; or the type's own `stencil`) and converts back. Open polylines
 /// get the family's one-sided Lagrange ends from a `Scheme` and phantom ends from a `UserMask`.
 macro_rules! drawing_calls {
     ($class:ident) => {
@@ -19,7 +20,7 @@ macro_rules! drawing_calls {
                 &mut self,
                 #[wasm_bindgen(unchecked_param_type = "number")] budget: JsValue,
             ) -> Result<(), JsError> {
-                self.drawing.set_budget(&budget)
+                self.drawing_mut().set_budget(&budget)
             }
 
             /// With `false`, `refine` makes every level in its own pass, as in the paper's (3); with
@@ -30,7 +31,7 @@ macro_rules! drawing_calls {
                 &mut self,
                 #[wasm_bindgen(unchecked_param_type = "boolean")] enabled: JsValue,
             ) -> Result<(), JsError> {
-                self.drawing.set_composite_levels(&enabled)
+                self.drawing_mut().set_composite_levels(&enabled)
             }
 
             /// Points that `levels` levels make from `n` points; throws when over the budget.
@@ -41,7 +42,7 @@ macro_rules! drawing_calls {
                 #[wasm_bindgen(unchecked_param_type = "number")] levels: JsValue,
                 #[wasm_bindgen(unchecked_param_type = "boolean")] closed: JsValue,
             ) -> Result<f64, JsError> {
-                self.drawing.output_count(&n, &levels, &closed)
+                self.drawing().output_count(&n, &levels, &closed)
             }
 
             /// Refines `levels` times. `coords` holds points of `dim` coordinates one after another.
@@ -53,7 +54,7 @@ macro_rules! drawing_calls {
                 #[wasm_bindgen(unchecked_param_type = "number")] levels: JsValue,
                 #[wasm_bindgen(unchecked_param_type = "boolean")] closed: JsValue,
             ) -> Result<js_sys::Float64Array, JsError> {
-                Ok(js_sys::Float64Array::from(self.drawing.refine(&coords, &dim, &levels, &closed)?))
+                Ok(js_sys::Float64Array::from(self.drawing_mut().refine(&coords, &dim, &levels, &closed)?))
             }
 
             /// Refines into the object's own buffer and returns the number of values written; read
@@ -67,7 +68,7 @@ macro_rules! drawing_calls {
                 #[wasm_bindgen(unchecked_param_type = "number")] levels: JsValue,
                 #[wasm_bindgen(unchecked_param_type = "boolean")] closed: JsValue,
             ) -> Result<usize, JsError> {
-                Ok(self.drawing.refine(&coords, &dim, &levels, &closed)?.len())
+                Ok(self.drawing_mut().refine(&coords, &dim, &levels, &closed)?.len())
             }
 
             /// Refines the points of the curve numbered `from` (a `Curve`'s `id()`) `levels` times
@@ -81,13 +82,13 @@ macro_rules! drawing_calls {
                 #[wasm_bindgen(unchecked_param_type = "boolean")] closed: JsValue,
                 #[wasm_bindgen(unchecked_param_type = "number")] into: JsValue,
             ) -> Result<(), JsError> {
-                self.drawing.refine_curve(&from, &levels, &closed, &into)
+                self.drawing().refine_curve(&from, &levels, &closed, &into)
             }
 
             /// Address in wasm memory of the last `refineInWorkspace` result.
             #[wasm_bindgen(js_name = workspacePtr)]
             pub fn workspace_ptr(&self) -> usize {
-                self.drawing.workspace_ptr()
+                self.drawing().workspace_ptr()
             }
 
             /// Coarse indices of the points that make refined point `index` of one level from `n`

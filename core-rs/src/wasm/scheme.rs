@@ -5,14 +5,20 @@ use super::drawing::{drawing_calls, Drawing};
 use super::{analysis_of, grid_of, js_err, stencil_args, values_of};
 use crate::rational::rational_to_f64;
 use crate::{exact_stencil, Mask, Refiner, Symbol};
+use std::cell::OnceCell;
 use wasm_bindgen::prelude::*;
 
 /// A scheme of the family with its exact mask, ready to refine.
+///
+/// The mask and the drawing rules (the mask's weights rounded, the refiner) are each made at
+/// their first use, not by the constructor: at 12 points and a = 1000 they took 60 ms in one call
+/// on a page, which can now make them a part a task (the constructor, then any call that reads
+/// the mask, then any drawing call).
 #[wasm_bindgen]
 pub struct Scheme {
     scheme: crate::Scheme,
-    mask: Mask,
-    drawing: Drawing,
+    mask: OnceCell<Mask>,
+    drawing: OnceCell<Drawing>,
 }
 
 #[wasm_bindgen]
@@ -25,10 +31,7 @@ impl Scheme {
     ) -> Result<Scheme, JsError> {
         let (points, arity) = (u32_arg(&points, "points")?, u32_arg(&arity, "arity")?);
         let scheme = crate::Scheme::new(points, arity).map_err(js_err)?;
-        // The refiner's own mask: made twice, it was half the constructor's time at a = 1001.
-        let refiner = Refiner::new(&scheme);
-        let mask = refiner.mask().clone();
-        Ok(Scheme { scheme, mask, drawing: Drawing::new(refiner) })
+        Ok(Scheme { scheme, mask: OnceCell::new(), drawing: OnceCell::new() })
     }
 
     /// `N`.
@@ -54,47 +57,47 @@ impl Scheme {
 
     /// Exact coefficients `p_first, ..., p_last` as `"num/den"` or `"int"` strings.
     pub fn coefficients(&self) -> Vec<String> {
-        self.mask.coefficients().iter().map(ToString::to_string).collect()
+        self.mask().coefficients().iter().map(ToString::to_string).collect()
     }
 
     /// Index of the first coefficient.
     #[wasm_bindgen(js_name = firstIndex)]
     pub fn first_index(&self) -> i32 {
-        self.mask.first() as i32
+        self.mask().first() as i32
     }
 
     /// How many coefficients the mask has, `p_first ..= p_last` (without making their text).
     #[wasm_bindgen(js_name = coefficientCount)]
     pub fn coefficient_count(&self) -> u32 {
-        self.mask.coefficients().len() as u32
+        self.mask().coefficients().len() as u32
     }
 
     /// The coefficients as the nearest `f64` values.
     pub fn weights(&self) -> Vec<f64> {
-        self.mask.coefficients_f64()
+        self.mask().coefficients_f64()
     }
 
     /// Support of the scaling function, exact: `[lo, hi]` as strings.
     pub fn support(&self) -> Vec<String> {
-        self.mask.support().iter().map(ToString::to_string).collect()
+        self.mask().support().iter().map(ToString::to_string).collect()
     }
 
     /// Support of the scaling function as numbers `[lo, hi]`.
     #[wasm_bindgen(js_name = supportValues)]
     pub fn support_values(&self) -> Vec<f64> {
-        self.mask.support().iter().map(rational_to_f64).collect()
+        self.mask().support().iter().map(rational_to_f64).collect()
     }
 
     /// Shift `s` of the factored symbol `z^s ((1/a) B(z))^N S(z)`.
     #[wasm_bindgen(js_name = symbolShift)]
     pub fn symbol_shift(&self) -> i32 {
-        self.mask.first() as i32
+        self.mask().first() as i32
     }
 
     /// Coefficients of `S(z)`, exact, lowest degree first.
     #[wasm_bindgen(js_name = symbolFactor)]
     pub fn symbol_factor(&self) -> Result<Vec<String>, JsError> {
-        let symbol = Symbol::factor(&self.mask, self.scheme.points()).map_err(js_err)?;
+        let symbol = Symbol::factor(self.mask(), self.scheme.points()).map_err(js_err)?;
         Ok(symbol.factor.iter().map(ToString::to_string).collect())
     }
 
@@ -104,7 +107,7 @@ impl Scheme {
     /// "stopped_early"}` (see [`AnalysisReport`]). The smoothness bounds take at most 5 s of
     /// wall-clock time; `stopped_early` says when they stopped there (certified, not tight).
     pub fn analyze(&self) -> String {
-        analysis_of(&self.mask, Some(&self.scheme))
+        analysis_of(self.mask(), Some(&self.scheme))
     }
 
     /// The scaling function after `levels` levels of the cascade: value `j` is
@@ -115,7 +118,7 @@ impl Scheme {
         &self,
         #[wasm_bindgen(unchecked_param_type = "number")] levels: JsValue,
     ) -> Result<Vec<f64>, JsError> {
-        values_of(&self.mask, &levels)
+        values_of(self.mask(), &levels)
     }
 
     /// `[i_min, a^L, count]` for `scalingFunction(levels)`: `x_j = (i_min + j) / a^L`.
@@ -124,14 +127,28 @@ impl Scheme {
         &self,
         #[wasm_bindgen(unchecked_param_type = "number")] levels: JsValue,
     ) -> Result<Vec<f64>, JsError> {
-        grid_of(&self.mask, &levels)
+        grid_of(self.mask(), &levels)
     }
 }
 
 drawing_calls!(Scheme);
 
-/// What the stencils share (not exported).
+/// What the stencils and `drawing_calls!` share (not exported).
 impl Scheme {
+    fn mask(&self) -> &Mask {
+        self.mask.get_or_init(|| Mask::from_scheme(&self.scheme))
+    }
+
+    /// The refiner takes a copy of the mask made once (made twice, it was half the time at a = 1001).
+    fn drawing(&self) -> &Drawing {
+        self.drawing.get_or_init(|| Drawing::new(Refiner::with_mask(&self.scheme, self.mask().clone())))
+    }
+
+    fn drawing_mut(&mut self) -> &mut Drawing {
+        self.drawing();
+        self.drawing.get_mut().expect("made just above")
+    }
+
     fn stencil(&self, n: &JsValue, index: &JsValue, closed: &JsValue) -> Result<crate::ExactStencil, JsError> {
         let (n, index, topology) = stencil_args(n, index, closed)?;
         exact_stencil(&self.scheme, n, index, topology).map_err(js_err)

@@ -108,6 +108,17 @@ impl UserMask {
 
 drawing_calls!(UserMask);
 
+/// What `drawing_calls!` reaches (not exported): a typed mask's drawing is made with the mask.
+impl UserMask {
+    fn drawing(&self) -> &Drawing {
+        &self.drawing
+    }
+
+    fn drawing_mut(&mut self) -> &mut Drawing {
+        &mut self.drawing
+    }
+}
+
 /// What the stencils share (not exported).
 impl UserMask {
     fn stencil(&self, n: &JsValue, index: &JsValue, closed: &JsValue) -> Result<crate::ExactStencil, JsError> {
