@@ -8,6 +8,7 @@ import { linkOf as fullLink, plainLink, readLink } from './app/link';
 import { urlSync } from './app/url-sync';
 import { viewSwitcher } from './app/view-switcher';
 import { mountEmbedChrome, SharePanel, showLocks } from './classroom';
+import { prepareScheme } from './core/schemes';
 import { loadCore } from './core/wasm';
 import { mountDesignPanel } from './design';
 import { ExportPanel } from './export';
@@ -120,6 +121,8 @@ async function main(): Promise<void> {
   // The rest of the start, a task each (ui/tasks.ts): the side panel's contents (the scheme's
   // table and readouts: 30 ms for a = 1001); the design panel; the shown view, once the shell is
   // laid out; the link's first write (history.replaceState took 15 ms under load).
+  // The link's scheme first, a part a task (core/schemes.ts): the side panel and the view read it.
+  await prepareScheme(store.get().points, store.get().arity, nextTask);
   await nextTask();
   panel.update(store.get());
   exportPanel.update(store.get());

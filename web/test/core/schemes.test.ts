@@ -1,0 +1,54 @@
+// The cache's scheme made a part at a time (prepareScheme), with the real wasm core: the core makes
+// a scheme's mask and drawing rules at their first use, and what it answers does not depend on
+// which part was asked for first.
+
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { initSync, Scheme } from '../../../core-rs/pkg/asub.js';
+import { prepareScheme, schemeOf } from '../../src/core/schemes';
+
+beforeAll(() => {
+  const root = fileURLToPath(new URL('../../../', import.meta.url));
+  initSync({ module: readFileSync(`${root}core-rs/pkg/asub_bg.wasm`) });
+});
+
+const SQUARE = new Float64Array([0, 0, 1, 0, 1, 1, 0, 1]);
+
+describe('a scheme made a part at a time', () => {
+  it('prepareScheme asks for the next task before the mask and before the drawing rules', async () => {
+    const seen: string[] = [];
+    const made = prepareScheme(12, 1000, async () => {
+      seen.push('task');
+    });
+    await made;
+    expect(seen).toEqual(['task', 'task']);
+    // The cache's object is the one made: 12 weights for each of the 1000 phases, less the zero at the end.
+    const s = schemeOf(12, 1000);
+    expect(s.coefficientCount()).toBe(12 * 1000 - 1);
+    expect(s.outputCount(4, 1, true)).toBe(4000);
+  });
+
+  it('an invalid pair resolves at once: its readouts say why', async () => {
+    const seen: string[] = [];
+    await prepareScheme(3, 4, async () => {
+      seen.push('task');
+    });
+    expect(seen).toEqual([]);
+  });
+
+  it('the drawing calls before the mask give what they give after it (budget, refinement, mask)', () => {
+    const drawingFirst = new Scheme(6, 5);
+    drawingFirst.setBudget(1000);
+    const early = drawingFirst.refine(SQUARE, 2, 2, true);
+    const maskFirst = new Scheme(6, 5);
+    const coefficients = maskFirst.coefficients();
+    maskFirst.setBudget(1000);
+    expect(Array.from(early)).toEqual(Array.from(maskFirst.refine(SQUARE, 2, 2, true)));
+    expect(drawingFirst.coefficients()).toEqual(coefficients);
+    expect(drawingFirst.support()).toEqual(maskFirst.support());
+    expect(() => drawingFirst.refine(SQUARE, 2, 4, true)).toThrow(/budget|1000/);
+    drawingFirst.free();
+    maskFirst.free();
+  });
+});
