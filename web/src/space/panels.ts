@@ -125,7 +125,7 @@ function panelContent(level: number, label: string, g: SpaceGeometry, o: PanelOp
   return { layers, points: { coords: g.control, color: '#1d2330', radius: 3.2 }, label, background: BACKGROUND };
 }
 
-/** Draws every panel at the canvas's own size (times the device pixel ratio). */
+/** Draws the panels `which` (default all) of `panels` at the canvas's own size (times the device pixel ratio). */
 export function drawPanels(
   panels: readonly Panel[],
   g: SpaceGeometry,
@@ -133,9 +133,11 @@ export function drawPanels(
   projector: (canvas: HTMLCanvasElement) => Projector,
   sizes: PanelSizes,
   data: PanelData = pageData(g),
+  which: readonly Panel[] = panels,
 ): void {
   const ratio = window.devicePixelRatio || 1;
-  panels.forEach((p, i) => {
+  which.forEach((p) => {
+    const i = panels.indexOf(p);
     const { width, height } = sizes.of(p.canvas);
     if (p.canvas.width !== Math.round(width * ratio) || p.canvas.height !== Math.round(height * ratio)) {
       p.canvas.width = Math.round(width * ratio);

@@ -84,6 +84,10 @@ class SpaceView implements SpaceViewHandle {
   private frame = 0;
   /** Whether the canvases were drawn once (see scheduleDraw). */
   private drawn = false;
+  /** The panels of the first picture drawn so far (it is drawn a panel a frame, see drawFirst). */
+  private firstDrawn = 0;
+  /** Whether something changed while the first picture was being drawn (its panels then go again). */
+  private changedInFirst = false;
   /** True while a control point is dragged: the accuracy readout waits for a pause. */
   private draggingPoint = false;
   private active: boolean;
@@ -298,29 +302,45 @@ class SpaceView implements SpaceViewHandle {
     return this.context.lines;
   }
 
-  private draw(): void {
+  /** Draws the panels `only` (default all), reading their sizes first (nothing is written before). */
+  private draw(only: readonly Panel[] = this.panels): void {
     this.frame = 0;
+    this.sizes.measure(this.panels.map((p) => p.canvas));
     const options = { context: this.state.context ? this.contextLines() : null, exact: this.state.exact };
     const data = this.panelData();
-    drawPanels(this.panels, this.currentGeometry(), options, (canvas) => this.projector(canvas), this.sizes, data);
+    const g = this.currentGeometry();
+    drawPanels(this.panels, g, options, (canvas) => this.projector(canvas), this.sizes, data, only);
   }
 
   /**
-   * Draws on the next frame, reading the panels' sizes first (nothing is written before). The first
-   * draw waits one frame more: the view was just built, and measuring it before the browser has laid
-   * it out would force that layout into the same task as the drawing.
+   * Draws on the next frame. The first picture waits one frame more (the view was just built, and
+   * measuring it before the browser has laid it out would force that layout into the same task),
+   * then comes a panel a frame (drawFirst).
    */
   private scheduleDraw(): void {
+    if (!this.drawn && this.firstDrawn > 0) this.changedInFirst = true;
     if (this.frame !== 0) return;
-    const drawNow = (): void => {
-      this.sizes.measure(this.panels.map((p) => p.canvas));
-      this.draw();
-      this.drawn = true;
-    };
     this.frame = requestAnimationFrame(() => {
-      if (this.drawn) drawNow();
-      else this.frame = requestAnimationFrame(drawNow);
+      if (this.drawn) this.draw();
+      else this.frame = requestAnimationFrame(() => this.drawFirst());
     });
+  }
+
+  /**
+   * The first picture, a panel a frame, the control polygon first: drawing the four panels in one
+   * frame, while the page's first layout and paint are still being made, was a task of 100 ms. The
+   * panels drawn before a change are drawn again once the last one is.
+   */
+  private drawFirst(): void {
+    const next = this.panels[this.firstDrawn];
+    if (next) this.draw([next]);
+    this.firstDrawn++;
+    if (this.firstDrawn < this.panels.length) {
+      this.frame = requestAnimationFrame(() => this.drawFirst());
+      return;
+    }
+    this.drawn = true;
+    if (this.changedInFirst) this.scheduleDraw();
   }
 
   // ---- the handle
