@@ -260,6 +260,13 @@ export function accuracyTable(locator: CurveLocator, levels: readonly RefinedLev
 }
 
 /**
+ * Nearest-point searches between two yields of accuracySteps. Few: its caller checks the time only
+ * between steps, and the first searches run before the code is optimised (64 of them took 40 ms
+ * of a 12 ms slice when the 3D view opened).
+ */
+export const SEARCHES_PER_STEP = 16;
+
+/**
  * accuracyTable in steps: yields after every `chunk` nearest-point searches, so that a caller can
  * spread tens of thousands of them over several frames instead of freezing the page (a 40k-point
  * level takes seconds). The polygon error reuses the vertex distances: with an edge's midpoint and
@@ -269,7 +276,7 @@ export function* accuracySteps(
   locator: CurveLocator,
   levels: readonly RefinedLevel[],
   closed = true,
-  chunk = 64,
+  chunk = SEARCHES_PER_STEP,
 ): Generator<void, AccuracyRow[], void> {
   const rows: AccuracyRow[] = [];
   let work = 0;

@@ -3,11 +3,14 @@ import { fileURLToPath } from 'node:url';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { initSync, Scheme } from '../../../core-rs/pkg/asub.js';
 import {
+  accuracySteps,
   accuracyTable,
+  type CurveLocator,
   goldenSection,
   makeCurveLocator,
   maxPolygonDistance,
   maxVertexDistance,
+  SEARCHES_PER_STEP,
 } from '../../src/space/accuracy';
 import { type CurveSpec, curveFunction, sampleControlPoints, viviani } from '../../src/space/curves';
 import { computeAccuracy, computeGeometry, type SchemeFactory } from '../../src/space/geometry';
@@ -158,5 +161,30 @@ describe('accuracy of real refinement', () => {
     const g = computeGeometry({ ...presetState('viviani'), arity: 4 }, wasmFactory);
     expect(g.schemeError).toMatch(/odd arity/);
     expect([...g.refined.keys()]).toEqual([0]);
+  });
+
+  it('the readout in steps searches at most 16 points a step, and gives the same table', () => {
+    // A step is the least the 3D view's slices can do: 64 cold searches were 40 ms of a 12 ms slice.
+    const locator = makeCurveLocator(curveFunction(VIVIANI));
+    let searches = 0;
+    const counting: CurveLocator = {
+      nearest: (p) => {
+        searches++;
+        return locator.nearest(p);
+      },
+    };
+    const levels = [{ level: 2, coords: refine(3, 3, sampleControlPoints(VIVIANI, 8), 2) }];
+    const steps = accuracySteps(counting, levels);
+    let most = 0;
+    let before = 0;
+    let r = steps.next();
+    for (; !r.done; r = steps.next()) {
+      most = Math.max(most, searches - before);
+      before = searches;
+    }
+    expect(searches).toBe(2 * 72); // the vertices and the edges' midpoints
+    expect(most).toBeLessThanOrEqual(SEARCHES_PER_STEP);
+    expect(SEARCHES_PER_STEP).toBeLessThanOrEqual(16);
+    expect(r.value).toEqual(accuracyTable(locator, levels));
   });
 });
