@@ -49,6 +49,10 @@ const CASES: Case[] = [
   },
   { label: '2D default (Fig. 4 polygons, lv=4)', link: '?view=2d' },
   { label: 'scaling view, a=3', link: '?view=scaling&pts=3&a=3&sa=3,5' },
+  // The family's largest scheme (12 points, a = 1000) in each view: its exact mask is the most to make.
+  { label: '3D Viviani, 12 points a=1000', link: '?view=3d&curve=viviani&pts=12&a=1000' },
+  { label: '2D default, 12 points a=1000', link: '?view=2d&pts=12&a=1000' },
+  { label: 'scaling view, 12 points a=1000', link: '?view=scaling&pts=12&a=1000' },
 ];
 
 interface Seen {
