@@ -39,3 +39,46 @@ test('a 3D link draws its first picture a panel a task, the control polygon firs
   expect(inked).toEqual([true, true, true, true]);
   expect(errors).toEqual([]);
 });
+
+test("a 3D link reads its canvases' sizes only in animation frames, never in the task that builds the view", async ({
+  page,
+}) => {
+  // Read while the view was being built, before the browser had laid it out, a size forced that
+  // layout into the view's first task (40 ms with a 256-point table).
+  await page.addInitScript(() => {
+    const w = window as unknown as { __outside: number; __inside: number };
+    w.__outside = 0;
+    w.__inside = 0;
+    let inFrame = false;
+    const raf = window.requestAnimationFrame.bind(window);
+    window.requestAnimationFrame = (cb) =>
+      raf((t) => {
+        inFrame = true;
+        try {
+          cb(t);
+        } finally {
+          inFrame = false;
+        }
+      });
+    const width = Object.getOwnPropertyDescriptor(Element.prototype, 'clientWidth') as PropertyDescriptor;
+    Object.defineProperty(HTMLCanvasElement.prototype, 'clientWidth', {
+      get(this: HTMLCanvasElement) {
+        if (inFrame) w.__inside++;
+        else w.__outside++;
+        return width.get?.call(this);
+      },
+    });
+  });
+  await page.goto('./?view=3d&curve=viviani&n=256&L=1,2,3,4,5,6,7&a=1001&pts=3');
+  const view = page.getByTestId('space-view');
+  // Level 1 (256,256 points) comes from the worker, for the panel's size; the finer ones are over the budget.
+  await expect(view).not.toHaveAttribute('data-pictures', '0', { timeout: 30_000 });
+  await expect(view).toHaveAttribute('data-refining', 'false', { timeout: 30_000 });
+  await expect(page.getByTestId('refined-curve')).toHaveAttribute('data-point-count', '256256');
+  const reads = await page.evaluate(() => {
+    const w = window as unknown as { __outside: number; __inside: number };
+    return { outside: w.__outside, inside: w.__inside };
+  });
+  expect(reads.inside).toBeGreaterThan(0);
+  expect(reads.outside).toBe(0);
+});

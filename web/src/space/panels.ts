@@ -90,6 +90,11 @@ export class PanelSizes {
     }
   }
 
+  /** The last size read, or undefined if never (without reading it). */
+  known(canvas: HTMLCanvasElement): { width: number; height: number } | undefined {
+    return this.sizes.get(canvas);
+  }
+
   /** The last size read (read now if never). */
   of(canvas: HTMLCanvasElement): { width: number; height: number } {
     if (!this.sizes.has(canvas)) this.measure([canvas]);

@@ -103,6 +103,8 @@ class SpaceView implements SpaceViewHandle {
   /** The panels too large for the page, made by the worker; the count of its pictures taken. */
   private readonly workerLevels: WorkerLevels;
   private workerPictures = 0;
+  /** Whether a panel for the worker waits for its canvas's size (read by the next draw) to be asked for. */
+  private waitingForSizes = false;
   private readonly sizes = new PanelSizes();
 
   constructor(
@@ -253,7 +255,7 @@ class SpaceView implements SpaceViewHandle {
       setAttr(p.canvas, 'aria-label', `${panelLabel(i, p, g, data)}; drag to turn`);
     });
     const host = this.layout.panelsHost;
-    setAttr(host, 'data-refining', String(this.workerLevels.pending));
+    setAttr(host, 'data-refining', String(this.workerLevels.pending || this.waitingForSizes));
     setAttr(host, 'data-pictures', String(this.workerPictures));
     // What reached the page of the finest level: every point, or the screen's share from the worker.
     setAttr(host, 'data-drawn-points', String((data(finest)?.coords.length ?? 0) / 3));
@@ -270,9 +272,17 @@ class SpaceView implements SpaceViewHandle {
     const curve = curveSpec(this.state);
     const large = new Map<number, PanelPoints | undefined>();
     this.workerLevels.keepOnly(g.large);
+    let waiting = false;
     for (const p of this.panels) {
       if (!g.large.includes(p.level)) continue;
-      const viewport = viewportOf(this.sizes.of(p.canvas), curve);
+      // A canvas never measured waits for the next draw, which measures first: measured here, before
+      // the browser had laid a new view out, it forced that layout into the view's first task (40 ms).
+      const size = this.sizes.known(p.canvas);
+      if (!size) {
+        waiting = true;
+        continue;
+      }
+      const viewport = viewportOf(size, curve);
       const display = panelDisplay(cameraMap(camera, viewport), viewport.width, viewport.height);
       const job = {
         points: this.state.points,
@@ -282,6 +292,7 @@ class SpaceView implements SpaceViewHandle {
       };
       large.set(p.level, this.workerLevels.show(p.level, this.geometryFor, job, display).data ?? undefined);
     }
+    this.waitingForSizes = waiting;
     return (level) => (large.has(level) ? large.get(level) : page(level));
   }
 
@@ -307,7 +318,10 @@ class SpaceView implements SpaceViewHandle {
     this.frame = 0;
     this.sizes.measure(this.panels.map((p) => p.canvas));
     const options = { context: this.state.context ? this.contextLines() : null, exact: this.state.exact };
+    const waited = this.waitingForSizes;
     const data = this.panelData();
+    // The panels that waited for their sizes are asked for now: their labels and counts say so.
+    if (waited) this.refreshPanels();
     const g = this.currentGeometry();
     drawPanels(this.panels, g, options, (canvas) => this.projector(canvas), this.sizes, data, only);
   }
