@@ -4,8 +4,9 @@
 // many and the longest (over BENCH_RUNS runs: the median and the worst), and the most
 // control-point circles one task made (a mutation observer's largest delivery). A script, not a
 // test: it prints figures and asserts nothing about speed. BENCH_DIST=folder measures another
-// build (to compare two builds in one session: timings drift 2x minute to minute on a shared
-// machine).
+// build; BENCH_DIST=a,b measures several, taking turns load by load (timings drift 2x minute to
+// minute on a shared machine, so two builds are compared in one run), a row per link and build.
+// BENCH_ONLY=text,text measures only the links whose label contains one of them.
 
 import { cpus } from 'node:os';
 import { chromium, type Page } from '@playwright/test';
@@ -14,7 +15,8 @@ import { CHROMIUM, startPreview } from './preview.js';
 
 const PORT = Number(process.env.BENCH_PORT ?? 4393);
 const RUNS = Number(process.env.BENCH_RUNS ?? 5);
-const DIST = process.env.BENCH_DIST ?? 'dist';
+const DISTS = (process.env.BENCH_DIST ?? 'dist').split(',');
+const ONLY = process.env.BENCH_ONLY?.split(',') ?? null;
 
 async function paste(page: Page, csv: string, count: number): Promise<void> {
   await page.getByTestId('import-text').fill(csv);
@@ -115,37 +117,44 @@ async function bigLink(page: Page, base: string): Promise<string> {
   return page.url().slice(base.length);
 }
 
-const preview = await startPreview(PORT, DIST);
+/** The row of a link's runs on one build. */
+function row(c: Case, runs: readonly Load[]): string {
+  const load = runs.map((r) => Math.max(0, ...r.load));
+  const paste = runs.map((r) => Math.max(0, ...r.paste));
+  const pasted = c.afterLoad
+    ? [median(runs.map((r) => r.paste.length)), median(paste).toFixed(0), Math.max(...paste).toFixed(0)]
+    : ['', '', ''];
+  const circles = Math.max(...runs.map((r) => r.circles));
+  return `| ${[c.label, median(load).toFixed(0), Math.max(...load).toFixed(0), ...pasted, circles].join(' | ')} |`;
+}
+
+const previews = await Promise.all(DISTS.map((dist, i) => startPreview(PORT + i, dist)));
 try {
   const browser = await chromium.launch(CHROMIUM);
   const setup = await browser.newPage({ viewport: { width: 1280, height: 800 } });
-  CASES.push({ label: '2D link of a 2,000-point polygon (#z=) lv=3', link: await bigLink(setup, preview.base) });
+  CASES.push({ label: '2D link of a 2,000-point polygon (#z=) lv=3', link: await bigLink(setup, previews[0].base) });
   await setup.close();
-  console.log(`asub long tasks: headless Chromium, ${cpus().length} cores, ${RUNS} loads per link`);
-  console.log(`build: ${DIST}; the longest task: the median run's and the worst run's (timings drift 2x here)`);
+  console.log(`asub long tasks: headless Chromium, ${cpus().length} cores, ${RUNS} loads per link and build`);
+  console.log(`builds: ${DISTS.join(', ')} (in turns); the longest task: the median run's and the worst run's`);
   console.log(
     '| link | load: longest, median (ms) | load: worst (ms) | paste: long tasks (median) |' +
       ' paste: longest, median (ms) | paste: worst (ms) | most circles in one task |',
   );
   console.log('|---|---|---|---|---|---|---|');
-  for (const c of CASES) {
-    const runs: Load[] = [];
+  for (const c of CASES.filter((c) => !ONLY || ONLY.some((t) => c.label.includes(t)))) {
+    const runs: Load[][] = DISTS.map(() => []);
     for (let run = 0; run < RUNS; run++) {
-      const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
-      await page.addInitScript(observe);
-      runs.push(await measure(page, { ...c, link: `${preview.base}${c.link}` }));
-      await page.close();
+      for (const [i, preview] of previews.entries()) {
+        const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+        await page.addInitScript(observe);
+        runs[i].push(await measure(page, { ...c, link: `${preview.base}${c.link}` }));
+        await page.close();
+      }
     }
-    const load = runs.map((r) => Math.max(0, ...r.load));
-    const paste = runs.map((r) => Math.max(0, ...r.paste));
-    const pasted = c.afterLoad
-      ? [median(runs.map((r) => r.paste.length)), median(paste).toFixed(0), Math.max(...paste).toFixed(0)]
-      : ['', '', ''];
-    const circles = Math.max(...runs.map((r) => r.circles));
-    const row = [c.label, median(load).toFixed(0), Math.max(...load).toFixed(0), ...pasted, circles];
-    console.log(`| ${row.join(' | ')} |`);
+    for (const [i, dist] of DISTS.entries())
+      console.log(row(DISTS.length > 1 ? { ...c, label: `${c.label} [${dist}]` } : c, runs[i]));
   }
   await browser.close();
 } finally {
-  preview.stop();
+  for (const preview of previews) preview.stop();
 }
