@@ -18,18 +18,32 @@ use crate::scheme::Scheme;
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
+use std::sync::OnceLock;
 
 /// Largest number of coefficients accepted in a user mask.
 pub const MAX_MASK_LEN: usize = 20_000;
 /// A finitely supported mask `p_first, ..., p_last` with arity `a`, exact.
 ///
 /// Invariants: at least one coefficient; the first and last are nonzero; `sum p_k = a`.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug)]
 pub struct Mask {
     arity: u32,
     first: i64,
     coefficients: Vec<BigRational>,
+    /// The coefficients rounded, made at the first ask and kept: the drawing rules and each
+    /// scaling function use them, and rounding the 12,000 big rationals of 12 points at a = 1000
+    /// took 30 ms in wasm, every time.
+    rounded: OnceLock<Vec<f64>>,
 }
+
+/// Equal masks: same arity, first index and coefficients (what is rounded so far is no part of it).
+impl PartialEq for Mask {
+    fn eq(&self, other: &Mask) -> bool {
+        (self.arity, self.first, &self.coefficients) == (other.arity, other.first, &other.coefficients)
+    }
+}
+
+impl Eq for Mask {}
 
 impl Mask {
     /// The mask of a scheme of the family, from exact Lagrange weights (the paper's (5)-(11)).
@@ -101,7 +115,7 @@ impl Mask {
         let lead = coefficients.iter().take_while(|c| c.is_zero()).count();
         coefficients.drain(..lead);
         first += lead as i64;
-        Mask { arity, first, coefficients }
+        Mask { arity, first, coefficients, rounded: OnceLock::new() }
     }
 
     /// The arity `a`.
@@ -134,9 +148,9 @@ impl Mask {
         }
     }
 
-    /// The coefficients rounded to the nearest `f64`.
-    pub fn coefficients_f64(&self) -> Vec<f64> {
-        self.coefficients.iter().map(rational_to_f64).collect()
+    /// The coefficients rounded to the nearest `f64` (rounded once, at the first call).
+    pub fn coefficients_f64(&self) -> &[f64] {
+        self.rounded.get_or_init(|| self.coefficients.iter().map(rational_to_f64).collect())
     }
 
     /// Support of the scaling function: `[k_min / (a - 1), k_max / (a - 1)]`.
@@ -195,6 +209,20 @@ mod tests {
 
     fn mask(n: u32, a: u32) -> Mask {
         Mask::from_scheme(&Scheme::new(n, a).unwrap())
+    }
+
+    #[test]
+    fn rounds_once_and_copies_keep_the_rounding() {
+        let m = mask(5, 7);
+        assert!(m.rounded.get().is_none());
+        let rounded = m.coefficients_f64().to_vec();
+        assert_eq!(rounded, m.coefficients().iter().map(rational_to_f64).collect::<Vec<_>>());
+        assert!(std::ptr::eq(m.coefficients_f64(), m.coefficients_f64()));
+        let copy = m.clone();
+        assert_eq!(copy.rounded.get(), Some(&rounded));
+        // Equality is the coefficients', rounded or not.
+        assert_eq!(mask(5, 7), m);
+        assert_ne!(mask(5, 9), m);
     }
 
     /// The paper's (5)-(7) (with erratum 2: the end tap (3a-1)/2 is nonzero).

@@ -74,7 +74,7 @@ impl Scheme {
 
     /// The coefficients as the nearest `f64` values.
     pub fn weights(&self) -> Vec<f64> {
-        self.mask().coefficients_f64()
+        self.mask().coefficients_f64().to_vec()
     }
 
     /// Support of the scaling function, exact: `[lo, hi]` as strings.
@@ -139,9 +139,14 @@ impl Scheme {
         self.mask.get_or_init(|| Mask::from_scheme(&self.scheme))
     }
 
-    /// The refiner takes a copy of the mask made once (made twice, it was half the time at a = 1001).
+    /// The refiner takes a copy of the mask made once (made twice, it was half the time at a = 1001),
+    /// rounded first: the copy's rounding makes the stencils, the kept one's the scaling functions.
     fn drawing(&self) -> &Drawing {
-        self.drawing.get_or_init(|| Drawing::new(Refiner::with_mask(&self.scheme, self.mask().clone())))
+        self.drawing.get_or_init(|| {
+            let mask = self.mask();
+            mask.coefficients_f64();
+            Drawing::new(Refiner::with_mask(&self.scheme, mask.clone()))
+        })
     }
 
     fn drawing_mut(&mut self) -> &mut Drawing {

@@ -66,7 +66,7 @@ impl UserMask {
 
     /// The coefficients as the nearest `f64` values.
     pub fn weights(&self) -> Vec<f64> {
-        self.evaluated.mask.coefficients_f64()
+        self.evaluated.mask.coefficients_f64().to_vec()
     }
 
     /// Support of the scaling function, exact: `[lo, hi]` as strings.
