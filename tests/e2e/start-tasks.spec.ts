@@ -82,3 +82,33 @@ test("a 3D link reads its canvases' sizes only in animation frames, never in the
   expect(reads.inside).toBeGreaterThan(0);
   expect(reads.outside).toBe(0);
 });
+
+test('the task that builds the 3D view makes none of its point rows: they all come a batch a task after', async ({
+  page,
+}) => {
+  // The first 64 rows of text fields were a quarter of that task (20 ms of 80).
+  await page.addInitScript(() => {
+    const w = window as unknown as { __rowsWithView: number; __rows: number };
+    w.__rowsWithView = -1;
+    w.__rows = 0;
+    new MutationObserver((records) => {
+      let rows = 0;
+      let view = false;
+      for (const r of records)
+        for (const node of r.addedNodes) {
+          if ((node as Element).tagName === 'TR' && (r.target as Element).tagName === 'TBODY') rows++;
+          if ((node as Element).classList?.contains('space-view-root')) view = true;
+        }
+      w.__rows += rows;
+      if (view) w.__rowsWithView = rows;
+    }).observe(document, { childList: true, subtree: true });
+  });
+  await page.goto('./?view=3d&curve=viviani&n=256');
+  await expect(page.getByLabel('point 255 z')).toHaveCount(1);
+  await expect(page.getByLabel('point 0 x')).not.toHaveValue('');
+  const seen = await page.evaluate(() => {
+    const w = window as unknown as { __rowsWithView: number; __rows: number };
+    return { withView: w.__rowsWithView, rows: w.__rows };
+  });
+  expect(seen).toEqual({ withView: 0, rows: 256 });
+});

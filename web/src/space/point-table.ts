@@ -20,7 +20,8 @@ export interface PointTable {
   readonly element: HTMLTableElement;
   /**
    * Shows `coords`; rows are rebuilt only when the count changes, so focus survives edits. The
-   * first ROWS_PER_TASK rows come at once, the others in later tasks (with the latest values).
+   * first ROWS_PER_TASK rows come at once (in the next task for an empty table), the others in
+   * later tasks (with the latest values).
    */
   update(coords: ArrayLike<number>): void;
 }
@@ -80,13 +81,21 @@ export function createPointTable(onEdit: PointEdit): PointTable {
     element,
     update(coords) {
       const countChanged = coords.length !== latest.length;
+      const first = latest.length === 0;
       latest = Array.from(coords);
-      if (countChanged) {
+      if (!countChanged) fill(0);
+      else if (first) {
+        // An empty table's first rows come in a task of their own too: made in the view's first
+        // task, they lengthened it by a quarter (20 ms of 80). A later count change keeps its
+        // first batch at once, so that the table is never drawn empty.
+        window.clearTimeout(timer);
+        timer = window.setTimeout(grow, 0);
+      } else {
         window.clearTimeout(timer);
         body.replaceChildren();
         inputs = [];
         grow();
-      } else fill(0);
+      }
     },
   };
 }
