@@ -53,7 +53,7 @@ pub use analysis::{
     Smoothness, Structure, Witness, DEFAULT_ANALYSIS_MS, DEFAULT_VALUE_BUDGET,
 };
 pub use error::{Error, Result};
-pub use mask::{Mask, MAX_ITERATED_BITS, MAX_MASK_LEN};
+pub use mask::{Mask, MaskSteps, MAX_ITERATED_BITS, MAX_MASK_LEN};
 pub use reduce::{nearest, reduce, Reduced, Screen};
 pub use refine::{
     exact_mask_stencil, exact_stencil, ExactStencil, Refiner, Row, Stencils, Topology, Workspace, DEFAULT_BUDGET,

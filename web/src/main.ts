@@ -121,7 +121,7 @@ async function main(): Promise<void> {
   // The rest of the start, a task each (ui/tasks.ts): the side panel's contents (the scheme's
   // table and readouts: 30 ms for a = 1001); the design panel; the shown view, once the shell is
   // laid out; the link's first write (history.replaceState took 15 ms under load).
-  // The link's scheme first, a part a task (core/schemes.ts): the side panel and the view read it.
+  // The link's scheme first, a small part a task (core/schemes.ts): the side panel and the view read it.
   await prepareScheme(store.get().points, store.get().arity, nextTask);
   await nextTask();
   panel.update(store.get());

@@ -8,11 +8,12 @@
 //! `k + j` for the new point `a k + l` (see [`crate::scheme`]).
 
 mod iterated;
+mod steps;
 
 pub use iterated::MAX_ITERATED_BITS;
+pub use steps::MaskSteps;
 
 use crate::error::{Error, Result};
-use crate::lagrange::lagrange_weights;
 use crate::rational::{parse_rational, rational_to_f64};
 use crate::scheme::Scheme;
 use num_bigint::BigInt;
@@ -46,19 +47,10 @@ impl PartialEq for Mask {
 impl Eq for Mask {}
 
 impl Mask {
-    /// The mask of a scheme of the family, from exact Lagrange weights (the paper's (5)-(11)).
+    /// The mask of a scheme of the family, from exact Lagrange weights (the paper's (5)-(11)), in
+    /// one go ([`MaskSteps`] makes it a few phases at a time).
     pub fn from_scheme(scheme: &Scheme) -> Mask {
-        let a = i64::from(scheme.arity());
-        let nodes: Vec<i64> = scheme.node_offsets().collect();
-        let lowest = scheme.phases().start() - a * nodes[nodes.len() - 1];
-        let highest = scheme.phases().end() - a * nodes[0];
-        let mut coefficients = vec![BigRational::zero(); (highest - lowest + 1) as usize];
-        for l in scheme.phases() {
-            for (j, w) in nodes.iter().zip(lagrange_weights(&nodes, l, a)) {
-                coefficients[(l - a * j - lowest) as usize] = w;
-            }
-        }
-        Mask::trimmed(scheme.arity(), lowest, coefficients)
+        MaskSteps::new(scheme).finish()
     }
 
     /// A user mask `p_first, p_first+1, ...`; zeros at either end are trimmed.
@@ -209,20 +201,6 @@ mod tests {
 
     fn mask(n: u32, a: u32) -> Mask {
         Mask::from_scheme(&Scheme::new(n, a).unwrap())
-    }
-
-    #[test]
-    fn rounds_once_and_copies_keep_the_rounding() {
-        let m = mask(5, 7);
-        assert!(m.rounded.get().is_none());
-        let rounded = m.coefficients_f64().to_vec();
-        assert_eq!(rounded, m.coefficients().iter().map(rational_to_f64).collect::<Vec<_>>());
-        assert!(std::ptr::eq(m.coefficients_f64(), m.coefficients_f64()));
-        let copy = m.clone();
-        assert_eq!(copy.rounded.get(), Some(&rounded));
-        // Equality is the coefficients', rounded or not.
-        assert_eq!(mask(5, 7), m);
-        assert_ne!(mask(5, 9), m);
     }
 
     /// The paper's (5)-(7) (with erratum 2: the end tap (3a-1)/2 is nonzero).

@@ -4,22 +4,29 @@ use super::args::u32_arg;
 use super::drawing::{drawing_calls, Drawing};
 use super::{analysis_of, grid_of, js_err, stencil_args, values_of};
 use crate::rational::rational_to_f64;
-use crate::{exact_stencil, Mask, Refiner, Symbol};
-use std::cell::OnceCell;
+use crate::{exact_stencil, Mask, MaskSteps, Refiner, Symbol};
+use std::cell::{OnceCell, RefCell};
 use wasm_bindgen::prelude::*;
 
 /// A scheme of the family with its exact mask, ready to refine.
 ///
 /// The mask and the drawing rules (the mask's weights rounded, the refiner) are each made at
 /// their first use, not by the constructor: at 12 points and a = 1000 they took 60 ms in one call
-/// on a page, which can now make them a part a task (the constructor, then any call that reads
-/// the mask, then any drawing call).
+/// on a page, which can instead make them a small part a task (`prepareStep`).
 #[wasm_bindgen]
 pub struct Scheme {
     scheme: crate::Scheme,
     mask: OnceCell<Mask>,
     drawing: OnceCell<Drawing>,
+    /// What `prepareStep` has made so far: the mask's first phases, then its first rounded weights.
+    steps: RefCell<Option<MaskSteps>>,
+    rounding: Vec<f64>,
 }
+
+/// Phases of the mask (each `N` exact weights) and weights rounded that one `prepareStep` makes:
+/// at 12 points and a = 1000 a step is then a few milliseconds, and there are ten.
+const PHASES_PER_STEP: usize = 200;
+const ROUNDED_PER_STEP: usize = 3000;
 
 #[wasm_bindgen]
 impl Scheme {
@@ -31,7 +38,37 @@ impl Scheme {
     ) -> Result<Scheme, JsError> {
         let (points, arity) = (u32_arg(&points, "points")?, u32_arg(&arity, "arity")?);
         let scheme = crate::Scheme::new(points, arity).map_err(js_err)?;
-        Ok(Scheme { scheme, mask: OnceCell::new(), drawing: OnceCell::new() })
+        Ok(Scheme {
+            scheme,
+            mask: OnceCell::new(),
+            drawing: OnceCell::new(),
+            steps: RefCell::new(None),
+            rounding: vec![],
+        })
+    }
+
+    /// Makes a small part of what the first calls would make (a few phases of the mask, then a
+    /// slice of its rounding, then the drawing rules) and says whether all is made: a page calls
+    /// it a task at a time until it says so. The other calls work at any point (they make the rest).
+    #[wasm_bindgen(js_name = prepareStep)]
+    pub fn prepare_step(&mut self) -> bool {
+        if self.mask.get().is_none() {
+            let mut steps = self.steps.borrow_mut();
+            if steps.get_or_insert_with(|| MaskSteps::new(&self.scheme)).step(PHASES_PER_STEP) {
+                let made = steps.take().map(MaskSteps::finish);
+                drop(steps);
+                self.mask.get_or_init(|| made.expect("made above"));
+            }
+            return false;
+        }
+        let mask = self.mask.get().expect("made above");
+        if !mask.round_step(&mut self.rounding, ROUNDED_PER_STEP) {
+            return false;
+        }
+        if self.drawing.get().is_none() {
+            self.drawing();
+        }
+        true
     }
 
     /// `N`.
@@ -135,8 +172,12 @@ drawing_calls!(Scheme);
 
 /// What the stencils and `drawing_calls!` share (not exported).
 impl Scheme {
+    /// The mask, made now if need be (from the phases `prepareStep` made, if any).
     fn mask(&self) -> &Mask {
-        self.mask.get_or_init(|| Mask::from_scheme(&self.scheme))
+        self.mask.get_or_init(|| match self.steps.borrow_mut().take() {
+            Some(steps) => steps.finish(),
+            None => Mask::from_scheme(&self.scheme),
+        })
     }
 
     /// The refiner takes a copy of the mask made once (made twice, it was half the time at a = 1001),

@@ -74,23 +74,21 @@ export function schemeOf(points: number, arity: number): Scheme {
 }
 
 /**
- * Makes the scheme (points, arity) in the cache a part at a time, and resolves when it is made. The
- * core makes a scheme's exact mask, then its drawing rules, at their first use (60 ms in one task
- * for 12 points at a = 1000 on a page, the constructor's first call): asked for one by one with
- * `between` (the page's next task) before each, the three parts take a task each. An invalid pair
- * resolves at once (its readouts say why).
+ * Makes the scheme (points, arity) in the cache a small part at a time, and resolves when it is
+ * made. The core makes a scheme's exact mask and its drawing rules at their first use (60 ms in
+ * one call for 12 points at a = 1000 on a page); asked for with `prepareStep` after each
+ * `between` (the page's next task), they take a few milliseconds a task. An invalid pair resolves
+ * at once (its readouts say why).
  */
 export async function prepareScheme(points: number, arity: number, between: () => Promise<void>): Promise<void> {
-  let s: Scheme;
   try {
-    s = schemeOf(points, arity);
+    schemeOf(points, arity);
   } catch {
     return;
   }
-  await between();
-  s.coefficientCount(); // the mask
-  await between();
-  s.outputCount(3, 0, true); // the drawing rules
+  // Asked for by key each time: the cache may have dropped it meanwhile (and makes it again).
+  do await between();
+  while (!schemeOf(points, arity).prepareStep());
 }
 
 /** A typed mask as the core holds it. Throws the core's Error on an invalid mask. */

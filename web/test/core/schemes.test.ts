@@ -1,4 +1,4 @@
-// The cache's scheme made a part at a time (prepareScheme), with the real wasm core: the core makes
+// The cache's scheme made in steps (prepareScheme), with the real wasm core: the core makes
 // a scheme's mask and drawing rules at their first use, and what it answers does not depend on
 // which part was asked for first.
 
@@ -16,13 +16,14 @@ beforeAll(() => {
 const SQUARE = new Float64Array([0, 0, 1, 0, 1, 1, 0, 1]);
 
 describe('a scheme made a part at a time', () => {
-  it('prepareScheme asks for the next task before the mask and before the drawing rules', async () => {
-    const seen: string[] = [];
-    const made = prepareScheme(12, 1000, async () => {
-      seen.push('task');
+  it('prepareScheme makes the largest scheme in steps, a task each, each a slice of the work', async () => {
+    let tasks = 0;
+    await prepareScheme(12, 1000, async () => {
+      tasks++;
     });
-    await made;
-    expect(seen).toEqual(['task', 'task']);
+    // 1000 phases of the mask 200 a step, its 11,999 weights rounded 3,000 a step (the last with
+    // the drawing rules): the 60 ms of one call in ten.
+    expect(tasks).toBe(5 + 4);
     // The cache's object is the one made: 12 weights for each of the 1000 phases, less the zero at the end.
     const s = schemeOf(12, 1000);
     expect(s.coefficientCount()).toBe(12 * 1000 - 1);
@@ -35,6 +36,24 @@ describe('a scheme made a part at a time', () => {
       seen.push('task');
     });
     expect(seen).toEqual([]);
+  });
+
+  it('a small scheme takes two steps; a scheme asked for midway is whole', async () => {
+    let tasks = 0;
+    await prepareScheme(3, 3, async () => {
+      tasks++;
+    });
+    expect(tasks).toBe(2); // the mask, then its rounding and the drawing rules
+    const midway = new Scheme(12, 999);
+    expect(midway.prepareStep()).toBe(false);
+    expect(midway.prepareStep()).toBe(false);
+    const whole = new Scheme(12, 999);
+    expect(midway.coefficients()).toEqual(whole.coefficients());
+    expect(Array.from(midway.refine(SQUARE, 2, 1, true))).toEqual(Array.from(whole.refine(SQUARE, 2, 1, true)));
+    while (!midway.prepareStep());
+    expect(midway.weights()).toEqual(whole.weights());
+    midway.free();
+    whole.free();
   });
 
   it('the drawing calls before the mask give what they give after it (budget, refinement, mask)', () => {
