@@ -8,43 +8,49 @@
 //! `k + j` for the new point `a k + l` (see [`crate::scheme`]).
 
 mod iterated;
+mod steps;
 
 pub use iterated::MAX_ITERATED_BITS;
+pub use steps::MaskSteps;
 
 use crate::error::{Error, Result};
-use crate::lagrange::lagrange_weights;
 use crate::rational::{parse_rational, rational_to_f64};
 use crate::scheme::Scheme;
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
+use std::sync::OnceLock;
 
 /// Largest number of coefficients accepted in a user mask.
 pub const MAX_MASK_LEN: usize = 20_000;
 /// A finitely supported mask `p_first, ..., p_last` with arity `a`, exact.
 ///
 /// Invariants: at least one coefficient; the first and last are nonzero; `sum p_k = a`.
-#[derive(Clone, Debug, PartialEq, Eq)]
+#[derive(Clone, Debug)]
 pub struct Mask {
     arity: u32,
     first: i64,
     coefficients: Vec<BigRational>,
+    /// The coefficients rounded, made at the first ask and kept: the drawing rules and each
+    /// scaling function use them, and rounding the 12,000 big rationals of 12 points at a = 1000
+    /// took 30 ms in wasm, every time.
+    rounded: OnceLock<Vec<f64>>,
 }
 
+/// Equal masks: same arity, first index and coefficients (what is rounded so far is no part of it).
+impl PartialEq for Mask {
+    fn eq(&self, other: &Mask) -> bool {
+        (self.arity, self.first, &self.coefficients) == (other.arity, other.first, &other.coefficients)
+    }
+}
+
+impl Eq for Mask {}
+
 impl Mask {
-    /// The mask of a scheme of the family, from exact Lagrange weights (the paper's (5)-(11)).
+    /// The mask of a scheme of the family, from exact Lagrange weights (the paper's (5)-(11)), in
+    /// one go ([`MaskSteps`] makes it a few phases at a time).
     pub fn from_scheme(scheme: &Scheme) -> Mask {
-        let a = i64::from(scheme.arity());
-        let nodes: Vec<i64> = scheme.node_offsets().collect();
-        let lowest = scheme.phases().start() - a * nodes[nodes.len() - 1];
-        let highest = scheme.phases().end() - a * nodes[0];
-        let mut coefficients = vec![BigRational::zero(); (highest - lowest + 1) as usize];
-        for l in scheme.phases() {
-            for (j, w) in nodes.iter().zip(lagrange_weights(&nodes, l, a)) {
-                coefficients[(l - a * j - lowest) as usize] = w;
-            }
-        }
-        Mask::trimmed(scheme.arity(), lowest, coefficients)
+        MaskSteps::new(scheme).finish()
     }
 
     /// A user mask `p_first, p_first+1, ...`; zeros at either end are trimmed.
@@ -101,7 +107,7 @@ impl Mask {
         let lead = coefficients.iter().take_while(|c| c.is_zero()).count();
         coefficients.drain(..lead);
         first += lead as i64;
-        Mask { arity, first, coefficients }
+        Mask { arity, first, coefficients, rounded: OnceLock::new() }
     }
 
     /// The arity `a`.
@@ -134,9 +140,9 @@ impl Mask {
         }
     }
 
-    /// The coefficients rounded to the nearest `f64`.
-    pub fn coefficients_f64(&self) -> Vec<f64> {
-        self.coefficients.iter().map(rational_to_f64).collect()
+    /// The coefficients rounded to the nearest `f64` (rounded once, at the first call).
+    pub fn coefficients_f64(&self) -> &[f64] {
+        self.rounded.get_or_init(|| self.coefficients.iter().map(rational_to_f64).collect())
     }
 
     /// Support of the scaling function: `[k_min / (a - 1), k_max / (a - 1)]`.

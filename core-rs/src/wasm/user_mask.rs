@@ -66,7 +66,7 @@ impl UserMask {
 
     /// The coefficients as the nearest `f64` values.
     pub fn weights(&self) -> Vec<f64> {
-        self.evaluated.mask.coefficients_f64()
+        self.evaluated.mask.coefficients_f64().to_vec()
     }
 
     /// Support of the scaling function, exact: `[lo, hi]` as strings.
@@ -107,6 +107,17 @@ impl UserMask {
 }
 
 drawing_calls!(UserMask);
+
+/// What `drawing_calls!` reaches (not exported): a typed mask's drawing is made with the mask.
+impl UserMask {
+    fn drawing(&self) -> &Drawing {
+        &self.drawing
+    }
+
+    fn drawing_mut(&mut self) -> &mut Drawing {
+        &mut self.drawing
+    }
+}
 
 /// What the stencils share (not exported).
 impl UserMask {

@@ -1,0 +1,114 @@
+// How a link's start is cut into tasks (no task over 100 ms on the main thread): counted in work per
+// task (a mutation observer's delivery is one task's changes), never timed.
+import { expect, type Page, test } from '@playwright/test';
+
+/** The canvases (by data-level) whose size was set in each delivery: a panel's first draw sets it. */
+async function watchPanelDraws(page: Page): Promise<() => Promise<string[][]>> {
+  await page.addInitScript(() => {
+    const w = window as unknown as { __drawn: string[][] };
+    w.__drawn = [];
+    new MutationObserver((records) => {
+      const levels = new Set<string>();
+      for (const r of records) {
+        const el = r.target as Element;
+        if (el.tagName === 'CANVAS' && el.hasAttribute('data-level')) levels.add(el.getAttribute('data-level') ?? '');
+      }
+      if (levels.size > 0) w.__drawn.push([...levels]);
+    }).observe(document, { attributes: true, attributeFilter: ['width', 'height'], subtree: true });
+  });
+  return () => page.evaluate(() => (window as unknown as { __drawn: string[][] }).__drawn);
+}
+
+test('a 3D link draws its first picture a panel a task, the control polygon first', async ({ page }) => {
+  // Its four panels drawn in one frame, with the page's first layout and paint, were a 100 ms task.
+  const drawn = await watchPanelDraws(page);
+  const errors: string[] = [];
+  page.on('pageerror', (e) => errors.push(e.message));
+  await page.goto('./?view=3d&curve=viviani');
+  await expect(page.getByTestId('refined-curve')).toHaveAttribute('data-point-count', '648');
+  await expect.poll(async () => (await drawn()).flat().length).toBe(4);
+  expect(await drawn()).toEqual([['0'], ['1'], ['2'], ['4']]);
+  // Every panel is drawn: none is left blank (a drawn canvas has pixels other than white).
+  const inked = await page.locator('canvas[data-level]').evaluateAll((cs) =>
+    (cs as HTMLCanvasElement[]).map((c) => {
+      const d = c.getContext('2d')?.getImageData(0, 0, c.width, c.height).data ?? [];
+      for (let i = 0; i < d.length; i += 4) if (d[i] < 200) return true;
+      return false;
+    }),
+  );
+  expect(inked).toEqual([true, true, true, true]);
+  expect(errors).toEqual([]);
+});
+
+test("a 3D link reads its canvases' sizes only in animation frames, never in the task that builds the view", async ({
+  page,
+}) => {
+  // Read while the view was being built, before the browser had laid it out, a size forced that
+  // layout into the view's first task (40 ms with a 256-point table).
+  await page.addInitScript(() => {
+    const w = window as unknown as { __outside: number; __inside: number };
+    w.__outside = 0;
+    w.__inside = 0;
+    let inFrame = false;
+    const raf = window.requestAnimationFrame.bind(window);
+    window.requestAnimationFrame = (cb) =>
+      raf((t) => {
+        inFrame = true;
+        try {
+          cb(t);
+        } finally {
+          inFrame = false;
+        }
+      });
+    const width = Object.getOwnPropertyDescriptor(Element.prototype, 'clientWidth') as PropertyDescriptor;
+    Object.defineProperty(HTMLCanvasElement.prototype, 'clientWidth', {
+      get(this: HTMLCanvasElement) {
+        if (inFrame) w.__inside++;
+        else w.__outside++;
+        return width.get?.call(this);
+      },
+    });
+  });
+  await page.goto('./?view=3d&curve=viviani&n=256&L=1,2,3,4,5,6,7&a=1001&pts=3');
+  const view = page.getByTestId('space-view');
+  // Level 1 (256,256 points) comes from the worker, for the panel's size; the finer ones are over the budget.
+  await expect(view).not.toHaveAttribute('data-pictures', '0', { timeout: 30_000 });
+  await expect(view).toHaveAttribute('data-refining', 'false', { timeout: 30_000 });
+  await expect(page.getByTestId('refined-curve')).toHaveAttribute('data-point-count', '256256');
+  const reads = await page.evaluate(() => {
+    const w = window as unknown as { __outside: number; __inside: number };
+    return { outside: w.__outside, inside: w.__inside };
+  });
+  expect(reads.inside).toBeGreaterThan(0);
+  expect(reads.outside).toBe(0);
+});
+
+test('the task that builds the 3D view makes none of its point rows: they all come a batch a task after', async ({
+  page,
+}) => {
+  // The first 64 rows of text fields were a quarter of that task (20 ms of 80).
+  await page.addInitScript(() => {
+    const w = window as unknown as { __rowsWithView: number; __rows: number };
+    w.__rowsWithView = -1;
+    w.__rows = 0;
+    new MutationObserver((records) => {
+      let rows = 0;
+      let view = false;
+      for (const r of records)
+        for (const node of r.addedNodes) {
+          if ((node as Element).tagName === 'TR' && (r.target as Element).tagName === 'TBODY') rows++;
+          if ((node as Element).classList?.contains('space-view-root')) view = true;
+        }
+      w.__rows += rows;
+      if (view) w.__rowsWithView = rows;
+    }).observe(document, { childList: true, subtree: true });
+  });
+  await page.goto('./?view=3d&curve=viviani&n=256');
+  await expect(page.getByLabel('point 255 z')).toHaveCount(1);
+  await expect(page.getByLabel('point 0 x')).not.toHaveValue('');
+  const seen = await page.evaluate(() => {
+    const w = window as unknown as { __rowsWithView: number; __rows: number };
+    return { withView: w.__rowsWithView, rows: w.__rows };
+  });
+  expect(seen).toEqual({ withView: 0, rows: 256 });
+});
