@@ -287,8 +287,13 @@ console.log(line(header));
 console.log(`|${widths.map((w) => '-'.repeat(w + 2)).join('|')}|`);
 for (const r of rows) console.log(line(r));
 
-// Mask generation at a large arity.
-const maskSeconds = await time(() => new Scheme(5, 101).free());
+// Mask generation at a large arity. The constructor makes nothing yet (a Scheme makes its mask
+// at first use, so that a page can make it a task at a time): ask for it.
+const maskSeconds = await time(() => {
+  const scheme = new Scheme(5, 101);
+  scheme.coefficientCount();
+  scheme.free();
+});
 console.log(`\nmask generation, N = 5, a = 101 (exact rationals, wasm): ${(maskSeconds * 1e3).toFixed(2)} ms`);
 
 // Smoothness analysis (certified Hölder bounds, Sobolev exponent), one scheme at a time in wasm,
