@@ -213,23 +213,35 @@ fn fold_rows<const D: usize, const H: usize>(
 ) {
     let rows = left.chunks_exact_mut(D).zip(right.rchunks_exact_mut(D)).zip(weights.chunks_exact(3 * H));
     for ((l, r), w) in rows {
-        for j in pairs.clone() {
-            if 2 * j + 1 < D {
-                let (plus, minus) = fold_pair::<H>(w, &window.sums, &window.diffs, j);
-                l[2 * j..2 * j + 2].copy_from_slice(&plus);
-                r[2 * j..2 * j + 2].copy_from_slice(&minus);
-            } else {
-                [l[D - 1], r[D - 1]] = fold_odd::<H>(w, &window.odd);
-            }
-        }
+        fold_row::<D, H>(window, w, pairs.clone(), l, Some(r));
     }
     if !middle.is_empty() {
-        let w = middle;
-        for j in pairs {
-            if 2 * j + 1 < D {
-                centre[2 * j..2 * j + 2].copy_from_slice(&fold_pair::<H>(w, &window.sums, &window.diffs, j).0);
-            } else {
-                centre[D - 1] = fold_odd::<H>(w, &window.odd)[0];
+        fold_row::<D, H>(window, middle, pairs, centre, None);
+    }
+}
+
+/// The coordinate pairs `pairs` of one mirror pair of rows: `A + B` into `left`, `A - B` into
+/// `mirror` (none for the middle row, its own mirror).
+#[inline(always)]
+fn fold_row<const D: usize, const H: usize>(
+    window: &Window<H>,
+    w: &[f64x2],
+    pairs: std::ops::Range<usize>,
+    left: &mut [f64],
+    mut mirror: Option<&mut [f64]>,
+) {
+    for j in pairs {
+        if 2 * j + 1 < D {
+            let (plus, minus) = fold_pair::<H>(w, &window.sums, &window.diffs, j);
+            left[2 * j..2 * j + 2].copy_from_slice(&plus);
+            if let Some(m) = mirror.as_deref_mut() {
+                m[2 * j..2 * j + 2].copy_from_slice(&minus);
+            }
+        } else {
+            let [plus, minus] = fold_odd::<H>(w, &window.odd);
+            left[D - 1] = plus;
+            if let Some(m) = mirror.as_deref_mut() {
+                m[D - 1] = minus;
             }
         }
     }
