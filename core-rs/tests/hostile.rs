@@ -107,14 +107,8 @@ proptest! {
             let fine = r.is_ok() || matches!(r, Err(Error::OutOfRange { .. }) | Err(Error::OverBudget { .. }));
             prop_assert!(fine, "unexpected {:?}", r);
             // Open polylines get phantom ends: points or a typed error, never a panic.
-            for levels in 0..4 {
-                let r = refiner.refine(&[0.0, 1.0, 0.25], 1, levels, Topology::Open);
-                let fine = match &r {
-                    Ok(out) => Some(out.len() as u128) == refiner.output_count(3, levels, Topology::Open),
-                    Err(e) => matches!(e, Error::OutOfRange { .. } | Error::OverBudget { .. }),
-                };
-                prop_assert!(fine, "unexpected {:?}", r);
-            }
+            let open = open_refinements(&refiner);
+            prop_assert!(open.is_ok(), "unexpected {:?}", open);
         }
     }
 
@@ -138,19 +132,27 @@ fn largest_arity_with_eleven_points_is_exact() {
     assert_eq!(Scheme::new(11, 1002).unwrap_err(), Error::UnsupportedArity { arity: 1002, max: MAX_ARITY });
 }
 
-/// Found by `user_masks_never_panic`: a one-tap mask whose tap lies left of its own coarse point
-/// (`arity 6`, `first = -1`) planned open refinements whose blocks started after their source,
-/// and the block count wrapped below zero ("attempt to multiply with overflow" in phantom.rs).
-#[test]
-fn a_one_tap_mask_left_of_its_point_refines_open_polylines() {
-    let mask = Mask::parse(6, &["6"], Some(-1)).unwrap();
-    let refiner = Refiner::from_mask(&mask);
+/// Three open points refined 0 to 3 levels: the points the output count promises, or a typed
+/// refusal; the first other outcome is returned.
+fn open_refinements(refiner: &Refiner) -> Result<(), (u32, asub::Result<Vec<f64>>)> {
     for levels in 0..4 {
         let r = refiner.refine(&[0.0, 1.0, 0.25], 1, levels, Topology::Open);
         let fine = match &r {
             Ok(out) => Some(out.len() as u128) == refiner.output_count(3, levels, Topology::Open),
             Err(e) => matches!(e, Error::OutOfRange { .. } | Error::OverBudget { .. }),
         };
-        assert!(fine, "levels {levels}: {r:?}");
+        if !fine {
+            return Err((levels, r));
+        }
     }
+    Ok(())
+}
+
+/// Found by `user_masks_never_panic`: a one-tap mask whose tap lies left of its own coarse point
+/// (`arity 6`, `first = -1`) planned open refinements whose blocks started after their source,
+/// and the block offset wrapped below zero ("attempt to multiply with overflow" in phantom.rs).
+#[test]
+fn a_one_tap_mask_left_of_its_point_refines_open_polylines() {
+    let mask = Mask::parse(6, &["6"], Some(-1)).unwrap();
+    assert_eq!(open_refinements(&Refiner::from_mask(&mask)), Ok(()));
 }
