@@ -5,6 +5,7 @@
 // its query. Links in the plain query form keep working.
 
 import type { AppState } from '../state/state';
+import { formatCount } from '../ui/format';
 import { encode, type Parsed, parse } from './url-state';
 
 /** The longest server part (path, "?", query) a link of the app has. */
@@ -50,7 +51,7 @@ async function inflate(bytes: Uint8Array): Promise<string> {
     out += decoder.decode(value, { stream: true });
     if (out.length > MAX_EXPANDED) {
       await reader.cancel();
-      throw new Error(`it expands to more than ${MAX_EXPANDED.toLocaleString('en-US')} characters`);
+      throw new Error(`it expands to more than ${formatCount(MAX_EXPANDED)} characters`);
     }
   }
   return out + decoder.decode();

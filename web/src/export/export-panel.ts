@@ -8,6 +8,7 @@ import { drawingSchemeOf, schemeOf } from '../core/schemes';
 import { familyLayout, layoutCsv, layoutLatex } from '../scaling';
 import type { AppState, ViewName } from '../state/state';
 import { h, NoticeSlot, setProp } from '../ui/dom';
+import { formatCount } from '../ui/format';
 import { downloadBlob, downloadText } from './download';
 import { curve3dFromState, type MaskSource, points2d, scene2dFromState } from './from-state';
 import { exportFileName, maskFileName } from './names';
@@ -135,8 +136,7 @@ export class ExportPanel {
     if (format === 'svg') {
       downloadText(buildSvg(scene), name, 'image/svg+xml');
       return count > SVG_WARN_POINTS
-        ? `The SVG holds all ${count.toLocaleString('en-US')} points: it is large and may open slowly. The PNG ` +
-            `is lighter.`
+        ? `The SVG holds all ${formatCount(count)} points: it is large and may open slowly. The PNG ` + `is lighter.`
         : null;
     }
     if (format === 'png') downloadBlob(await renderPng(scene), name);

@@ -6,6 +6,7 @@
 //      {"shapes": [...]} / {"points": [...]} with an optional "closed": true|false.
 
 import { MAX_CONTROL_POINTS, MAX_COORD, MAX_SHAPES, type Pt, type Shape } from '../state/state';
+import { formatCount } from '../ui/format';
 
 export type ImportResult =
   { ok: true; shapes: Shape[]; closed?: boolean; format: 'csv' | 'json' } | { ok: false; error: string; line?: number };
@@ -26,7 +27,7 @@ function checkCoord(x: number): boolean {
 }
 
 export function importPoints(text: string): ImportResult {
-  if (text.length > MAX_TEXT) return fail(`the text is longer than ${MAX_TEXT.toLocaleString('en-US')} characters`);
+  if (text.length > MAX_TEXT) return fail(`the text is longer than ${formatCount(MAX_TEXT)} characters`);
   const first = text.trimStart()[0];
   if (first === '[' || first === '{') return importJson(text);
   return importCsv(text);

@@ -4,6 +4,7 @@
 import type { MaskAt } from '../core/schemes';
 import { POINT_BUDGET } from '../state/plane';
 import { curveCamera } from '../state/space';
+import { formatCount } from '../ui/format';
 import { type CurveKind, type CurveSpec, DEFAULT_SAMPLES, DEFAULT_SEAM_B } from './curves';
 import { type Camera, clampPitch, clampZoom, DEFAULT_CAMERA, type ProjectionKind, wrapYaw } from './projection';
 
@@ -183,7 +184,7 @@ function checkLevels(
   if (!levels.some(over)) return levels;
   problems.push(
     `${samples} points refined ${Math.max(...levels)} times with a = ${arity} is more than ` +
-      `${MAX_REFINED_POINTS.toLocaleString('en')} points; those levels are left out.`,
+      `${formatCount(MAX_REFINED_POINTS)} points; those levels are left out.`,
   );
   const safe = levels.filter((l) => !over(l));
   return safe.length === 0 ? [1] : safe;

@@ -2,6 +2,7 @@
 // returns the reason it was refused (shown in place by the caller); a refused request changes nothing.
 
 import { schemeError } from '../core/schemes';
+import { formatCount } from '../ui/format';
 import {
   type AppState,
   type Compare,
@@ -21,15 +22,13 @@ import type { Store } from './store';
 
 export type Refusal = string | null;
 
-const fmt = (n: number): string => n.toLocaleString('en-US');
-
 /** Why this picture cannot be drawn within the budget, or null. */
 export function budgetProblem(shapes: readonly Shape[], arity: number, levels: number, closed: boolean): Refusal {
   const count = totalCount(shapes, arity, levels, closed);
   if (count <= POINT_BUDGET) return null;
-  const exact = Number.isSafeInteger(count) ? fmt(count) : `about ${count.toExponential(2)}`;
+  const exact = Number.isSafeInteger(count) ? formatCount(count) : `about ${count.toExponential(2)}`;
   return (
-    `Level ${levels} would make ${exact} points, over the budget of ${fmt(POINT_BUDGET)}: choose fewer ` +
+    `Level ${levels} would make ${exact} points, over the budget of ${formatCount(POINT_BUDGET)}: choose fewer ` +
     `levels, a smaller arity or fewer points.`
   );
 }

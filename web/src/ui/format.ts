@@ -31,9 +31,23 @@ export function px(x: number): string {
   return r === 0 ? '0' : String(r);
 }
 
-/** A count with thousands separators, as every readout writes it: 1,234,567. */
+/**
+ * A count with thousands separators, as every readout writes it: 1,234,567, what
+ * `toLocaleString('en-US')` writes for an integer (other numbers keep three decimals, rounded by
+ * `toFixed`). Written out because a page's first `toLocaleString` loads the browser's locale data:
+ * 27-100 ms of one task in headless Chromium here.
+ */
 export function formatCount(n: number): string {
-  return n.toLocaleString('en-US');
+  if (Number.isNaN(n)) return 'NaN';
+  if (!Number.isFinite(n)) return n > 0 ? '∞' : '-∞';
+  const sign = n < 0 || Object.is(n, -0) ? '-' : '';
+  // An integer's shortest round-trip digits, as ICU writes them (beyond 2^53 too; String writes
+  // no exponent below 1e21), grouped by threes from the right.
+  const magnitude = Math.abs(n);
+  const [whole, fraction = ''] = (Number.isInteger(n) ? String(magnitude) : magnitude.toFixed(3)).split('.');
+  const grouped = whole.replace(/\B(?=(\d{3})+$)/g, ',');
+  const decimals = fraction.replace(/0+$/, '');
+  return `${sign}${grouped}${decimals ? `.${decimals}` : ''}`;
 }
 
 /** Rounds a coordinate to the decimal digit just below `resolution` (e.g. a tenth of a pixel in world units). */

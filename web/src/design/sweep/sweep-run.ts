@@ -3,12 +3,13 @@
 // neighbours bisected (exactly) until the interval holding it is at most 1e-4 wide. Runs in the
 // sweep worker; a test gives it a stand-in analyser.
 
+import { formatCount } from '../../ui/format';
 import { add, compare, equalSteps, type Rational, rational, rationalText, scale, sub, toNumber } from './rational';
 
 /** Most values of one sweep, and fewest. */
 export const MAX_SWEEP_COUNT = 10_000;
 export const MIN_SWEEP_COUNT = 2;
-const MAX_COUNT_TEXT = MAX_SWEEP_COUNT.toLocaleString('en-US');
+const MAX_COUNT_TEXT = formatCount(MAX_SWEEP_COUNT);
 /** Width to which a class boundary is located. */
 export const BOUNDARY_WIDTH = rational(1n, 10_000n);
 
