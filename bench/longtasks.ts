@@ -7,6 +7,14 @@
 // build; BENCH_DIST=a,b measures several, taking turns load by load (timings drift 2x minute to
 // minute on a shared machine, so two builds are compared in one run), a row per link and build.
 // BENCH_ONLY=text,text measures only the links whose label contains one of them.
+//
+// Two figures tell the app's own work from the browser's. "Script" is the longest script in any
+// long animation frame (the Long Animation Frames API: one event handler, timer or module
+// evaluation, with the style and layout it forced): the app's JavaScript in one piece. And each
+// link is also loaded as a static copy of itself (the page as the first build drew it, after the
+// paste if it pastes, without its scripts, served at the same origin): its long tasks are what
+// this browser takes to parse, lay out and paint that page with no app code at all, the floor
+// under the link's figure on this machine. The copy takes its turn with the builds, load by load.
 
 import { cpus } from 'node:os';
 import { chromium, type Page } from '@playwright/test';
@@ -59,6 +67,8 @@ const CASES: Case[] = [
 
 interface Seen {
   readonly tasks: number[];
+  /** The longest script of each long animation frame (ms). */
+  readonly scripts: number[];
   /** The most control-point circles added in one mutation-observer delivery (one task). */
   readonly circles: number;
 }
@@ -67,13 +77,14 @@ interface Seen {
 interface Load {
   readonly load: number[];
   readonly paste: number[];
+  readonly scripts: number[];
   readonly circles: number;
 }
 
 const seenNow = (page: Page): Promise<Seen> =>
   page.evaluate(() => {
     const s = (window as unknown as { __seen: Seen }).__seen;
-    return { tasks: [...s.tasks], circles: s.circles };
+    return { tasks: [...s.tasks], scripts: [...s.scripts], circles: s.circles };
   });
 
 async function measure(page: Page, c: Case): Promise<Load> {
@@ -81,11 +92,29 @@ async function measure(page: Page, c: Case): Promise<Load> {
   await page.locator('canvas:visible, .scaling-plot').first().waitFor({ timeout: 60_000 });
   await page.waitForTimeout(c.afterLoad ? 1000 : 2000);
   const loaded = await seenNow(page);
-  if (!c.afterLoad) return { load: loaded.tasks, paste: [], circles: loaded.circles };
+  if (!c.afterLoad) return { load: loaded.tasks, paste: [], scripts: loaded.scripts, circles: loaded.circles };
   await c.afterLoad(page);
   await page.waitForTimeout(2000);
   const after = await seenNow(page);
-  return { load: loaded.tasks, paste: after.tasks.slice(loaded.tasks.length), circles: after.circles };
+  const paste = after.tasks.slice(loaded.tasks.length);
+  return { load: loaded.tasks, paste, scripts: loaded.scripts, circles: after.circles };
+}
+
+/**
+ * The page as it stands, without its scripts (and their preloads), as an HTML document: what the
+ * browser must parse, lay out and paint for the same picture with no app code running.
+ */
+const staticCopy = (page: Page): Promise<string> =>
+  page.evaluate(() => {
+    const root = document.documentElement.cloneNode(true) as HTMLElement;
+    for (const el of root.querySelectorAll('script, link[rel="modulepreload"]')) el.remove();
+    return `<!doctype html>\n${root.outerHTML}`;
+  });
+
+/** Loads `html` at `url` (a path of the preview's origin, so the page's stylesheets load as they do for the app). */
+async function measureCopy(page: Page, url: string, html: string): Promise<Load> {
+  await page.route(url, (route) => route.fulfill({ body: html, contentType: 'text/html' }));
+  return measure(page, { label: 'static copy', link: url });
 }
 
 function median(xs: readonly number[]): number {
@@ -95,11 +124,16 @@ function median(xs: readonly number[]): number {
 
 /** Installed before any script of the page: records long tasks and circles added per delivery. */
 function observe(): void {
-  const seen = { tasks: [] as number[], circles: 0 };
+  const seen = { tasks: [] as number[], scripts: [] as number[], circles: 0 };
   (window as unknown as { __seen: typeof seen }).__seen = seen;
   new PerformanceObserver((list) => {
     for (const e of list.getEntries()) seen.tasks.push(e.duration);
   }).observe({ type: 'longtask', buffered: true });
+  // Chromium's Long Animation Frames (not in TypeScript's DOM types yet): each frame's scripts.
+  new PerformanceObserver((list) => {
+    for (const e of list.getEntries() as unknown as { scripts: { duration: number }[] }[])
+      seen.scripts.push(Math.max(0, ...e.scripts.map((x) => x.duration)));
+  }).observe({ type: 'long-animation-frame', buffered: true });
   new MutationObserver((records) => {
     let n = 0;
     for (const r of records)
@@ -125,7 +159,9 @@ function row(c: Case, runs: readonly Load[]): string {
     ? [median(runs.map((r) => r.paste.length)), median(paste).toFixed(0), Math.max(...paste).toFixed(0)]
     : ['', '', ''];
   const circles = Math.max(...runs.map((r) => r.circles));
-  return `| ${[c.label, median(load).toFixed(0), Math.max(...load).toFixed(0), ...pasted, circles].join(' | ')} |`;
+  const script = runs.map((r) => Math.max(0, ...r.scripts));
+  const cells = [median(load), Math.max(...load), median(script), Math.max(...script)].map((x) => x.toFixed(0));
+  return `| ${[c.label, ...cells, ...pasted, circles].join(' | ')} |`;
 }
 
 const previews = await Promise.all(DISTS.map((dist, i) => startPreview(PORT + i, dist)));
@@ -137,22 +173,31 @@ try {
   console.log(`asub long tasks: headless Chromium, ${cpus().length} cores, ${RUNS} loads per link and build`);
   console.log(`builds: ${DISTS.join(', ')} (in turns); the longest task: the median run's and the worst run's`);
   console.log(
-    '| link | load: longest, median (ms) | load: worst (ms) | paste: long tasks (median) |' +
-      ' paste: longest, median (ms) | paste: worst (ms) | most circles in one task |',
+    '| link | load: longest task, median (ms) | load: worst (ms) | longest script, median (ms) |' +
+      ' script: worst (ms) | paste: long tasks (median) | paste: longest, median (ms) | paste: worst (ms) |' +
+      ' most circles in one task |',
   );
-  console.log('|---|---|---|---|---|---|---|');
+  console.log('|---|---|---|---|---|---|---|---|---|');
   for (const c of CASES.filter((c) => !ONLY || ONLY.some((t) => c.label.includes(t)))) {
     const runs: Load[][] = DISTS.map(() => []);
+    const copies: Load[] = [];
+    let copy = '';
     for (let run = 0; run < RUNS; run++) {
       for (const [i, preview] of previews.entries()) {
         const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
         await page.addInitScript(observe);
         runs[i].push(await measure(page, { ...c, link: `${preview.base}${c.link}` }));
+        if (i === 0 && run === 0) copy = await staticCopy(page);
         await page.close();
       }
+      const page = await browser.newPage({ viewport: { width: 1280, height: 800 } });
+      await page.addInitScript(observe);
+      copies.push(await measureCopy(page, `${previews[0].base}static-copy.html`, copy));
+      await page.close();
     }
     for (const [i, dist] of DISTS.entries())
       console.log(row(DISTS.length > 1 ? { ...c, label: `${c.label} [${dist}]` } : c, runs[i]));
+    console.log(row({ ...c, label: `${c.label} [static copy, no script]`, afterLoad: undefined }, copies));
   }
   await browser.close();
 } finally {
