@@ -12,6 +12,7 @@ import { CURVE_COLORS, MASK_COLOR, type PlotCurve, scalingPlotSvg } from '../dra
 import { type AppState, drawnMask, MAX_LEVELS, type ScalingTab, schemeProblem } from '../state/state';
 import type { MountedView, ViewContext } from '../state/view';
 import { h, NoticeSlot } from '../ui/dom';
+import { nextTask } from '../ui/tasks';
 import { symbolLatex } from './mask-export';
 import { familyLayout, familyRows, maskLayout, maskRows } from './mask-layout';
 import { copyButton, maskTableBlock, symbolElement } from './mask-table-view';
@@ -53,6 +54,8 @@ class ScalingView implements MountedView {
   private derivSel: HTMLSelectElement;
   private levelIn: HTMLInputElement;
   private notice: NoticeSlot;
+  /** Counts the plot's renders: a render in steps stops when a newer one has begun. */
+  private plotRun = 0;
 
   constructor(
     private el: HTMLElement,
@@ -166,6 +169,16 @@ class ScalingView implements MountedView {
       this.aritiesIn.value = s.scalingArities.filter((a) => a !== s.arity).join(',');
     this.derivSel.value = String(s.deriv);
     this.levelIn.value = String(s.levels);
+    const run = ++this.plotRun;
+    void this.drawPlot(s, run);
+  }
+
+  /**
+   * The plot's curves a task each, then the plot itself: on a page just opened, one arity's
+   * cascade or the SVG of its 6,000 points took 10-40 ms, and a link to this view made all of it
+   * one task of 30-140 ms. A newer render (another state) makes this one stop at its next step.
+   */
+  private async drawPlot(s: AppState, run: number): Promise<void> {
     const valid = (a: number): boolean => schemeProblem(s.points, a) === null;
     // With src=mask the mask is the scheme: its scaling function alone, solid.
     const drawn = drawnMask(s);
@@ -173,17 +186,23 @@ class ScalingView implements MountedView {
     const dropped = drawn ? [] : s.scalingArities.filter((a) => !valid(a));
     const curves: PlotCurve[] = [];
     const notes: string[] = [];
-    arities.forEach((a, i) => {
+    const stale = async (): Promise<boolean> => {
+      await nextTask();
+      return run !== this.plotRun;
+    };
+    for (const [i, a] of arities.entries()) {
+      if (await stale()) return;
       try {
         curves.push({ ...schemeCurve(s.points, a, s.levels, s.deriv), color: CURVE_COLORS[i % CURVE_COLORS.length] });
       } catch (e) {
         notes.push(`a = ${a}: ${e instanceof Error ? e.message : String(e)}`);
       }
-    });
+    }
     if (dropped.length)
       notes.push(`Not drawn: a = ${dropped.join(', ')} (the ${s.points}-point scheme needs an odd arity).`);
     const m = s.userMask;
     if (m && maskErrorAt(m, s.paramValue) === null) {
+      if (await stale()) return;
       try {
         curves.push({
           ...maskCurve(m.arity, m.coefficients, m.first, s.levels, s.deriv, 'your mask', s.paramValue),
@@ -194,6 +213,7 @@ class ScalingView implements MountedView {
         notes.push(`Your mask: ${e instanceof Error ? e.message : String(e)}`);
       }
     }
+    if (await stale()) return;
     const svg = scalingPlotSvg(curves, { width: PLOT_WIDTH, height: PLOT_HEIGHT, points: s.points, deriv: s.deriv });
     svg.setAttribute('data-testid', 'scaling-plot');
     svg.setAttribute('data-curves', String(curves.length));
