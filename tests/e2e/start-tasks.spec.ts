@@ -112,3 +112,44 @@ test('the task that builds the 3D view makes none of its point rows: they all co
   });
   expect(seen).toEqual({ withView: 0, rows: 256 });
 });
+
+test('a scaling link computes its curves a task each, after the task that builds the view, then draws the plot', async ({
+  page,
+}) => {
+  // The view, both cascades and the SVG of their 6,000-point curves were one task of 30-140 ms.
+  // Every timer callback starts a numbered task; the observer notes the task the view's tab list
+  // and the plot were added in.
+  await page.addInitScript(() => {
+    const w = window as unknown as { __task: number; __tabsTask: number; __plotTask: number };
+    w.__task = 0;
+    w.__tabsTask = -1;
+    w.__plotTask = -1;
+    const setTimer = window.setTimeout.bind(window);
+    window.setTimeout = ((cb: TimerHandler, ms?: number, ...rest: unknown[]) =>
+      setTimer(
+        (...args: unknown[]) => {
+          w.__task++;
+          if (typeof cb === 'function') cb(...args);
+        },
+        ms,
+        ...rest,
+      )) as typeof window.setTimeout;
+    new MutationObserver((records) => {
+      for (const r of records)
+        for (const node of r.addedNodes) {
+          const el = node as Element;
+          if (el.classList?.contains('scaling-tabs')) w.__tabsTask = w.__task;
+          if (el.getAttribute?.('data-testid') === 'scaling-plot') w.__plotTask = w.__task;
+        }
+    }).observe(document, { childList: true, subtree: true });
+  });
+  await page.goto('./?view=scaling&pts=3&a=3&sa=5,7');
+  await expect(page.getByTestId('scaling-plot')).toHaveAttribute('data-curves', '3');
+  const seen = await page.evaluate(() => {
+    const w = window as unknown as { __tabsTask: number; __plotTask: number };
+    return { tabs: w.__tabsTask, plot: w.__plotTask };
+  });
+  expect(seen.tabs).toBeGreaterThan(0);
+  // Three curves, a task each, then the plot in a task of its own.
+  expect(seen.plot - seen.tabs).toBeGreaterThanOrEqual(4);
+});
