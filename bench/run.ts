@@ -2,7 +2,8 @@
 // the wasm core (from Node), the native core (cargo bench), a plain TypeScript kernel, the
 // @thi.ng/geom-subdiv-curve library (binary 4-point only) and a Float64Array copy of the
 // output's size (the bandwidth reference), medians of several runs after a warm-up. All but
-// @thi.ng take turns run by run (see timeTogether), the native core in a process of its own.
+// @thi.ng take turns run by run (see timeTogether), the native core in a process of its own; the
+// ratios pair the contenders round by round (see pairedRatio).
 
 import { execFileSync, spawn } from 'node:child_process';
 import { readFileSync } from 'node:fs';
@@ -51,14 +52,23 @@ function median(xs: number[]): number {
 
 /** Median seconds of `runs` calls after the warm-up. */
 async function time(fn: () => unknown, runs = RUNS): Promise<number> {
-  return (await timeTogether({ fn }, runs)).fn;
+  return median((await timeTogether({ fn }, runs)).fn);
+}
+
+/**
+ * How many times faster `fast` ran than `slow`: the median of the rounds' ratios. The two ran back
+ * to back in each round, so a round's ratio holds while the machine's speed drifts between rounds
+ * (a ratio of the two medians mixes rounds run at different speeds).
+ */
+function pairedRatio(fast: readonly number[], slow: readonly number[]): number {
+  return median(fast.map((t, i) => slow[i] / t));
 }
 
 /** Warm-up: at least this long and two rounds (see timeTogether). */
 const WARM_UP_MS = Number(process.env.BENCH_WARM_UP_MS ?? 1500);
 
 /**
- * Median seconds of each contender over `runs` rounds, after the warm-up; every round times each
+ * Seconds of each contender in each of `runs` rounds, after the warm-up; every round times each
  * contender once, in turn. The machine's speed drifts (a shared VM runs twice as fast at some
  * minutes as at others), and taking turns lets the drift hit every contender alike, so that the
  * ratios hold even when the absolute figures move. A contender that returns a promise (the native
@@ -72,7 +82,7 @@ const WARM_UP_MS = Number(process.env.BENCH_WARM_UP_MS ?? 1500);
 async function timeTogether<K extends string>(
   contenders: Record<K, () => unknown>,
   runs = RUNS,
-): Promise<Record<K, number>> {
+): Promise<Record<K, number[]>> {
   const names = Object.keys(contenders) as K[];
   const times = Object.fromEntries(names.map((k) => [k, [] as number[]])) as Record<K, number[]>;
   const start = performance.now();
@@ -89,7 +99,7 @@ async function timeTogether<K extends string>(
       times[k].push(seconds);
     }
   }
-  return Object.fromEntries(names.map((k) => [k, median(times[k])])) as Record<K, number>;
+  return times;
 }
 
 function polygon(n: number, dim: number): Float64Array {
@@ -151,7 +161,8 @@ const ratio = (x: number) => (Number.isFinite(x) ? `${x.toFixed(2)}x` : '-');
 
 console.log(
   `asub refinement benchmark: ${cpus().length} cores (${cpus()[0]?.model ?? 'unknown cpu'}), Node ` +
-    `${process.version}, median of ${RUNS} runs after a ${WARM_UP_MS} ms warm-up, contenders taking turns`,
+    `${process.version}, median of ${RUNS} runs after a ${WARM_UP_MS} ms warm-up, contenders taking turns; ` +
+    `a ratio is the median of the rounds' ratios`,
 );
 console.log('building the native benchmark (cargo bench --no-run)...');
 const native = nativeServer(nativeBench());
@@ -167,6 +178,8 @@ const measured: {
   tsRate: number;
   thingRate: number;
   copyRate: number;
+  /** wasm against the plain TS kernel, the native core and the copy (pairedRatio). */
+  ratios: { ts: number; native: number; copy: number };
   diff: string;
 }[] = [];
 for (const c of CASES) {
@@ -216,7 +229,12 @@ for (const c of CASES) {
     t.ts,
     t.copy,
     t.native,
-  ].map((x) => outPoints / x);
+  ].map((x) => outPoints / median(x));
+  const ratios = {
+    ts: pairedRatio(t.wasm, t.ts),
+    native: pairedRatio(t.wasm, t.native),
+    copy: pairedRatio(t.wasm, t.copy),
+  };
   oneLevel.free();
 
   let thingRate = NaN;
@@ -238,6 +256,7 @@ for (const c of CASES) {
     tsRate,
     thingRate,
     copyRate,
+    ratios,
     diff: `${compositeDiff.toExponential(1)} / ${levelDiff === 0 ? '0' : levelDiff.toExponential(1)}`,
   });
   scheme.free();
@@ -245,7 +264,7 @@ for (const c of CASES) {
 
 native.close();
 for (const m of measured) {
-  const { c, outPoints, wasmRate, levelRate, wasmCopyRate, nativeRate, tsRate, thingRate, copyRate, diff } = m;
+  const { c, outPoints, wasmRate, levelRate, wasmCopyRate, nativeRate, tsRate, thingRate, copyRate, ratios, diff } = m;
   rows.push([
     c.label,
     fmt(outPoints),
@@ -256,9 +275,9 @@ for (const m of measured) {
     fmt(tsRate),
     c.thing ? fmt(thingRate) : '-',
     fmt(copyRate),
-    ratio(wasmRate / tsRate),
-    ratio(wasmRate / nativeRate),
-    ratio(wasmRate / copyRate),
+    ratio(ratios.ts),
+    ratio(ratios.native),
+    ratio(ratios.copy),
     c.thing ? ratio(wasmRate / thingRate) : '-',
     diff,
   ]);
@@ -286,6 +305,16 @@ console.log();
 console.log(line(header));
 console.log(`|${widths.map((w) => '-'.repeat(w + 2)).join('|')}|`);
 for (const r of rows) console.log(line(r));
+
+// Issue 15's goal, read off this run: every case at once.
+const short = measured.flatMap(({ c, ratios }) => [
+  ...(ratios.copy < 0.8 ? [`${c.label}: wasm/copy ${ratio(ratios.copy)}`] : []),
+  ...(ratios.native < 0.85 ? [`${c.label}: wasm/native ${ratio(ratios.native)}`] : []),
+]);
+console.log(
+  `goal (every case wasm/copy >= 0.80x and wasm/native >= 0.85x in one run): ` +
+    (short.length === 0 ? 'met in this run' : `not met in this run (${short.join('; ')})`),
+);
 
 // Mask generation at a large arity. The constructor makes nothing yet (a Scheme makes its mask
 // at first use, so that a page can make it a task at a time): ask for it.
