@@ -1,9 +1,10 @@
 // `npm run bench`: one table, one run, one machine. For each case: output points per second of
 // the wasm core (from Node), the native core (cargo bench), a plain TypeScript kernel, the
-// @thi.ng/geom-subdiv-curve library (binary 4-point only) and a Float64Array copy of the
-// output's size (the bandwidth reference), medians of several runs after a warm-up. All but
-// @thi.ng take turns run by run (see timeTogether), the native core in a process of its own; the
-// ratios pair the contenders round by round (see pairedRatio).
+// @thi.ng/geom-subdiv-curve library (binary 4-point only), a Float64Array copy of the output's
+// size (the bandwidth reference) and a fill of that size (the floor of writing it), medians of
+// several runs after a warm-up. All but @thi.ng take turns run by run (see timeTogether), the
+// native core in a process of its own; the ratios pair the contenders round by round (see
+// pairedRatio).
 
 import { execFileSync, spawn } from 'node:child_process';
 import { readFileSync } from 'node:fs';
@@ -179,7 +180,7 @@ const measured: {
   thingRate: number;
   copyRate: number;
   /** wasm against the plain TS kernel, the native core and the copy (pairedRatio). */
-  ratios: { ts: number; native: number; copy: number };
+  ratios: { ts: number; native: number; copy: number; fill: number };
   diff: string;
 }[] = [];
 for (const c of CASES) {
@@ -213,6 +214,8 @@ for (const c of CASES) {
 
   const src = new Float64Array(outPoints * c.dim).fill(1.5);
   const dst = new Float64Array(outPoints * c.dim);
+  const fillDst = new Float64Array(outPoints * c.dim);
+  let fills = 0;
   const t = await timeTogether({
     wasm: () => scheme.refineInWorkspace(coords, c.dim, c.levels, c.closed),
     level: () => oneLevel.refineInWorkspace(coords, c.dim, c.levels, c.closed),
@@ -220,6 +223,9 @@ for (const c of CASES) {
     wasmCopy: () => scheme.refine(coords, c.dim, c.levels, c.closed),
     ts: () => ts.refine(coords, c.dim, c.levels, c.closed),
     copy: () => dst.set(src),
+    // Writing the output's size and nothing else: the floor of any kernel that writes it (the
+    // value changes so that no round writes what is already there).
+    fill: () => fillDst.fill(++fills),
     native: () => native.seconds(c),
   });
   const [wasmRate, levelRate, wasmCopyRate, tsRate, copyRate, nativeRate] = [
@@ -234,6 +240,7 @@ for (const c of CASES) {
     ts: pairedRatio(t.wasm, t.ts),
     native: pairedRatio(t.wasm, t.native),
     copy: pairedRatio(t.wasm, t.copy),
+    fill: pairedRatio(t.wasm, t.fill),
   };
   oneLevel.free();
 
@@ -278,6 +285,7 @@ for (const m of measured) {
     ratio(ratios.ts),
     ratio(ratios.native),
     ratio(ratios.copy),
+    ratio(ratios.fill),
     c.thing ? ratio(wasmRate / thingRate) : '-',
     diff,
   ]);
@@ -296,6 +304,7 @@ const header = [
   'wasm/TS',
   'wasm/native',
   'wasm/copy',
+  'wasm/fill',
   'wasm/thi.ng',
   'max |wasm-TS| (composite / 1 level)',
 ];
