@@ -6,13 +6,12 @@ import { mountAnalysisPanel } from './analysis';
 import { copyLink } from './app/copy-link';
 import { linkOf as fullLink, plainLink, readLink } from './app/link';
 import { urlSync } from './app/url-sync';
-import { viewSwitcher } from './app/view-switcher';
+import { type ViewLoader, viewSwitcher } from './app/view-switcher';
 import { mountEmbedChrome, SharePanel, showLocks } from './classroom';
 import { prepareScheme } from './core/schemes';
 import { loadCore } from './core/wasm';
-import { mountDesignPanel } from './design';
 import { ExportPanel } from './export';
-import { Panel, PlaneActions, Playground } from './playground';
+import { loadPlayground, Panel, PlaneActions, type Playground } from './playground';
 
 import { pinLocked } from './state/locks';
 import { type AppState, keepStory } from './state/state';
@@ -36,25 +35,50 @@ function markPage(s: AppState): void {
   setAttr(document.body, 'data-view', s.view);
 }
 
-/** The views in `container` behind the header's switcher; the 2D playground, built when first shown, comes first. */
+/**
+ * The views in `container` behind the header's switcher; the 2D playground, loaded and built when
+ * first shown, comes first.
+ */
 function mountViews(
   container: HTMLElement,
   store: Store,
   actions: PlaneActions,
-): { show(s: AppState): void; onKey(e: KeyboardEvent): void } {
+): { show(s: AppState): void; preload(s: AppState): void; onKey(e: KeyboardEvent): void } {
   let playground: Playground | null = null;
-  const buildPlayground = (): Playground => {
-    const built = new Playground(store, actions);
-    container.prepend(built.el);
-    playground = built;
-    return built;
+  const loadPlaygroundView: ViewLoader = async () => {
+    const { Playground } = await loadPlayground();
+    return () => {
+      const built = new Playground(store, actions);
+      container.prepend(built.el);
+      playground = built;
+      return built;
+    };
   };
   const header = document.getElementById('view-switcher') as HTMLElement;
-  const switcher = viewSwitcher(header, container, { store, actions }, new Map([['2d', buildPlayground]]));
+  const switcher = viewSwitcher(header, container, { store, actions }, new Map([['2d', loadPlaygroundView]]));
   return {
     show: (s) => switcher.show(s.view, s.lock.includes('view')),
+    preload: (s) => switcher.preload(s.view),
     // The undo / redo / Delete shortcuts belong to the 2D playground (it ignores them when hidden).
     onKey: (e) => playground?.onGlobalKey(e),
+  };
+}
+
+/**
+ * The design panel's code, a chunk of its own, asked for at once; the returned call mounts the
+ * panel in a task of its own once the code is here. A failed load says so in the panel's place.
+ */
+function loadDesignPanel(el: HTMLElement, store: Store, actions: PlaneActions): () => Promise<void> {
+  const code = import('./design').catch((error: unknown) => {
+    const why = error instanceof Error ? error.message : String(error);
+    const text = `The design panel could not be loaded (${why}). Check the connection and reload the page.`;
+    el.append(h('p', { class: 'notice error', 'data-testid': 'notice', role: 'alert', text }));
+    return null;
+  });
+  return async () => {
+    const design = await code;
+    await nextTask();
+    design?.mountDesignPanel(el, store, actions);
   };
 }
 
@@ -78,6 +102,9 @@ async function main(): Promise<void> {
   app.replaceChildren(h('div', { class: 'layout' }, h('div', { class: 'main-column' }, notices, views), side));
 
   const shown = mountViews(views, store, actions);
+  // The link's view and the design panel come in chunks of their own: asked for now, while the start goes on.
+  shown.preload(store.get());
+  const mountDesign = loadDesignPanel(design, store, actions);
   const panel = new Panel(actions);
   const exportPanel = new ExportPanel(() => store.get());
   side.append(panel.el, exportPanel.el, analysis, design);
@@ -119,7 +146,7 @@ async function main(): Promise<void> {
     sync.schedule();
   });
   // The rest of the start, a task each (ui/tasks.ts): the side panel's contents (the scheme's
-  // table and readouts: 30 ms for a = 1001); the design panel; the shown view, once the shell is
+  // table and readouts: 30 ms for a = 1001); the design panel, once its code is here; the shown view, once the shell is
   // laid out; the link's first write (history.replaceState took 15 ms under load).
   // The link's scheme first, a small part a task (core/schemes.ts): the side panel and the view read it.
   await prepareScheme(store.get().points, store.get().arity, nextTask);
@@ -128,8 +155,7 @@ async function main(): Promise<void> {
   exportPanel.update(store.get());
   document.addEventListener('keydown', (e) => shown.onKey(e));
 
-  await nextTask();
-  mountDesignPanel(design, store, actions);
+  void mountDesign();
   await pageRendered();
   shown.show(store.get());
   await nextTask();

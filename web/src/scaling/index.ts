@@ -2,4 +2,6 @@
 export { layoutCsv, layoutLatex } from './mask-export';
 export { familyLayout } from './mask-layout';
 export { scalingCodec } from './scaling-url';
-export { mountScalingView } from './scaling-view';
+
+/** The view's code, a chunk of its own: loaded the first time the scaling view is shown. */
+export const loadScalingView = () => import('./scaling-view');
