@@ -1,5 +1,5 @@
-// Each view's code comes in a chunk of its own, asked for when the view is first wanted: a link to
-// one view does not load the others' code. Told apart by what the JavaScript the page fetched
+// Each view's code comes in a chunk of its own: a link's start loads only its view's code, the
+// others' come once the view is up. Told apart by what the JavaScript the page fetched
 // holds (a string only that view's code makes), not by chunk names, which the bundler picks.
 import { expect, type Page, test } from '@playwright/test';
 
@@ -12,16 +12,25 @@ const MARK = {
 } as const;
 type Part = keyof typeof MARK;
 
-/** The code the page fetched: a call gives which parts' code is in it so far. */
-function watchCode(page: Page): () => Promise<Part[]> {
-  const bodies: Promise<string>[] = [];
-  page.on('response', (r) => {
-    if (new URL(r.url()).pathname.endsWith('.js')) bodies.push(r.text().catch(() => ''));
+/**
+ * The code the page fetched, told apart by whether it was asked for before the link's view was in
+ * the page (`#view-<name>`, made when the view is built): `early`, what the link's start needed;
+ * `later`, the other views' code, fetched once the view is up so that they also open offline.
+ */
+function watchCode(page: Page, view: string): () => { early: Part[]; later: Part[] } {
+  const early: string[] = [];
+  const later: string[] = [];
+  void page.route('**/*.js', async (route) => {
+    const built = await page
+      .locator(`#view-${view}`)
+      .count()
+      .catch(() => 0);
+    const response = await route.fetch();
+    (built > 0 ? later : early).push(await response.text());
+    await route.fulfill({ response });
   });
-  return async () => {
-    const code = (await Promise.all(bodies)).join('\n');
-    return (Object.keys(MARK) as Part[]).filter((p) => code.includes(MARK[p]));
-  };
+  const parts = (code: string[]) => (Object.keys(MARK) as Part[]).filter((p) => code.some((c) => c.includes(MARK[p])));
+  return () => ({ early: parts(early), later: parts(later) });
 }
 
 /** Serves the JavaScript once `hold` has seen its body: it may hold it back, or fail it (true). */
@@ -33,38 +42,40 @@ async function routeCode(page: Page, hold: (body: string) => Promise<boolean>): 
   });
 }
 
-test('a scaling link loads neither the 3D view nor the 2D playground; the 3D tab loads the 3D view', async ({
+test('a scaling link starts without the 3D or 2D code, fetched after it; the 3D tab shows the 3D view', async ({
   page,
 }) => {
   const errors: string[] = [];
   page.on('pageerror', (e) => errors.push(e.message));
-  const loaded = watchCode(page);
+  const loaded = watchCode(page, 'scaling');
   await page.goto('./?view=scaling&pts=3&a=3');
   await expect(page.getByTestId('scaling-arities')).toBeVisible();
   await expect(page.getByTestId('design')).toBeVisible();
-  expect(await loaded()).toEqual(['scaling', 'design']);
+  await expect.poll(() => loaded().later).toEqual(['3d', '2d']);
+  expect(loaded().early).toEqual(['scaling', 'design']);
   await page.getByTestId('view-3d').click();
   await expect(page.getByTestId('refined-curve')).toBeVisible();
-  expect(await loaded()).toEqual(['3d', 'scaling', 'design']);
   await expect(page.locator('#view-scaling')).toBeHidden();
   expect(errors).toEqual([]);
 });
 
-test('a 3D link loads the 3D view and nothing of the other views', async ({ page }) => {
-  const loaded = watchCode(page);
+test('a 3D link starts with the 3D view and nothing of the other views', async ({ page }) => {
+  const loaded = watchCode(page, '3d');
   await page.goto('./?view=3d&curve=viviani');
   await expect(page.getByTestId('refined-curve')).toHaveAttribute('data-point-count', '648');
   await expect(page.getByTestId('design')).toBeVisible();
-  expect(await loaded()).toEqual(['3d', 'design']);
+  await expect.poll(() => loaded().later).toEqual(['scaling', '2d']);
+  expect(loaded().early).toEqual(['3d', 'design']);
 });
 
-test('a 2D link loads the playground and nothing of the other views; its shortcuts work', async ({ page }) => {
-  const loaded = watchCode(page);
+test('a 2D link starts with the playground and nothing of the other views; its shortcuts work', async ({ page }) => {
+  const loaded = watchCode(page, '2d');
   await page.goto('./?view=2d');
   const curve = page.getByTestId('refined-curve');
   await expect(curve).toHaveAttribute('data-point-count', '1620');
   await expect(page.getByTestId('design')).toBeVisible();
-  expect(await loaded()).toEqual(['2d', 'design']);
+  await expect.poll(() => loaded().later).toEqual(['3d', 'scaling']);
+  expect(loaded().early).toEqual(['2d', 'design']);
   // The shortcuts reach the playground built from its chunk.
   const points = page.getByTestId('control-point');
   await expect(points).toHaveCount(20);

@@ -43,7 +43,7 @@ function mountViews(
   container: HTMLElement,
   store: Store,
   actions: PlaneActions,
-): { show(s: AppState): void; preload(s: AppState): void; onKey(e: KeyboardEvent): void } {
+): { show(s: AppState): Promise<void>; preload(s: AppState): void; preloadAll(): void; onKey(e: KeyboardEvent): void } {
   let playground: Playground | null = null;
   const loadPlaygroundView: ViewLoader = async () => {
     const { Playground } = await loadPlayground();
@@ -59,6 +59,7 @@ function mountViews(
   return {
     show: (s) => switcher.show(s.view, s.lock.includes('view')),
     preload: (s) => switcher.preload(s.view),
+    preloadAll: () => switcher.preloadAll(),
     // The undo / redo / Delete shortcuts belong to the 2D playground (it ignores them when hidden).
     onKey: (e) => playground?.onGlobalKey(e),
   };
@@ -80,6 +81,19 @@ function loadDesignPanel(el: HTMLElement, store: Store, actions: PlaneActions): 
     await nextTask();
     design?.mountDesignPanel(el, store, actions);
   };
+}
+
+/**
+ * Shows the link's view, writes the link once, and when the view is up loads the other views' code
+ * (as the worker is, core/refine-client.ts): a view shown later, offline too, needs no fetch.
+ */
+async function showFirstView(shown: ReturnType<typeof mountViews>, s: AppState, flush: () => unknown): Promise<void> {
+  const viewShown = shown.show(s);
+  await nextTask();
+  void flush();
+  await viewShown;
+  await pageRendered();
+  shown.preloadAll();
 }
 
 async function main(): Promise<void> {
@@ -137,7 +151,7 @@ async function main(): Promise<void> {
     markPage(s);
     if (s.view !== lastView) {
       lastView = s.view;
-      shown.show(s);
+      void shown.show(s);
     }
     panel.update(s);
     exportPanel.update(s);
@@ -157,9 +171,7 @@ async function main(): Promise<void> {
 
   void mountDesign();
   await pageRendered();
-  shown.show(store.get());
-  await nextTask();
-  void sync.flush();
+  await showFirstView(shown, store.get(), () => sync.flush());
 }
 
 void main();

@@ -10,10 +10,15 @@ import { LazyViews, type LoadProblem } from './lazy-views';
 import { VIEW_LABELS, viewLoader } from './views';
 
 export interface ViewSwitcher {
-  /** Shows `view` (loading and building it if needed); `viewLocked` disables the other buttons. */
-  show(view: ViewName, viewLocked: boolean): void;
+  /**
+   * Shows `view` (loading and building it if needed); `viewLocked` disables the other buttons.
+   * Resolves once it is shown, or its load failed (and the page says so).
+   */
+  show(view: ViewName, viewLocked: boolean): Promise<void>;
   /** Starts loading the code of `view` without showing it. */
   preload(view: ViewName): void;
+  /** Starts loading the code of every view: shown later, offline too, none needs a fetch. */
+  preloadAll(): void;
 }
 
 /** Loads a view's code; resolves to what builds the view. */
@@ -85,10 +90,13 @@ export function viewSwitcher(
         b.setAttribute('aria-pressed', String(name === view));
         b.disabled = viewLocked && name !== view;
       }
-      void views.show(view);
+      return views.show(view);
     },
     preload(view) {
       void views.preload(view);
+    },
+    preloadAll() {
+      for (const name of VIEWS) void views.preload(name);
     },
   };
 }
