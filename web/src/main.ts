@@ -169,7 +169,9 @@ async function main(): Promise<void> {
   exportPanel.update(store.get());
   document.addEventListener('keydown', (e) => shown.onKey(e));
 
-  void mountDesign();
+  // Before the view, as when it was in the main chunk: the view is laid out beside the panel's
+  // final size (its code was asked for with the layout, and is here by now unless the network is slow).
+  await mountDesign();
   await pageRendered();
   await showFirstView(shown, store.get(), () => sync.flush());
 }
