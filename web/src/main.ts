@@ -84,16 +84,20 @@ function loadDesignPanel(el: HTMLElement, store: Store, actions: PlaneActions): 
 }
 
 /**
- * Shows the link's view, writes the link once, and when the view is up loads the other views' code
- * (as the worker is, core/refine-client.ts): a view shown later, offline too, needs no fetch.
+ * After the view is up, the other views' code: after its first picture (drawn a panel a frame: a
+ * chunk evaluated or a stylesheet added meanwhile re-laid it out under load, start-tasks.spec) and
+ * before the worker is warmed (1.5 s, core/refine-client.ts), so that offline too no view needs a fetch.
  */
+const PRELOAD_OTHERS_MS = 1000;
+
+/** Shows the link's view, writes the link once, and in a while loads the other views' code. */
 async function showFirstView(shown: ReturnType<typeof mountViews>, s: AppState, flush: () => unknown): Promise<void> {
   const viewShown = shown.show(s);
   await nextTask();
   void flush();
   await viewShown;
   await pageRendered();
-  shown.preloadAll();
+  setTimeout(() => shown.preloadAll(), PRELOAD_OTHERS_MS);
 }
 
 async function main(): Promise<void> {
