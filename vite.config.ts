@@ -21,6 +21,9 @@ export default defineConfig({
     outDir: '../dist',
     emptyOutDir: true,
     target: 'es2022',
+    // One stylesheet per page, in its head: a view's CSS arriving with the view's chunk restyled
+    // and laid out the whole page again after its first layout.
+    cssCodeSplit: false,
     rollupOptions: {
       // The app, the standalone 3D view (embeddable on its own) and the gallery of the paper's figures.
       input: { main: page('index.html'), space: page('space.html'), gallery: page('gallery.html') },
