@@ -113,7 +113,7 @@ test('the task that builds the 3D view makes none of its point rows: they all co
   expect(seen).toEqual({ withView: 0, rows: 256 });
 });
 
-test('a scaling link computes its curves a task each, after the task that builds the view, then draws the plot', async ({
+test('a scaling link computes its curves a task each after the view is built, then draws the plot', async ({
   page,
 }) => {
   // The view, both cascades and the SVG of their 6,000-point curves were one task of 30-140 ms.

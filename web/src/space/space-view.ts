@@ -6,9 +6,7 @@
 // Call after loadCore() when using the default scheme factory.
 
 import './space.css';
-import type { RefineService } from '../core/refine-client';
 import { sharedClient } from '../core/refine-pool';
-import { drawingSchemeOf, schemeOf } from '../core/schemes';
 import { setAttr, setProp, setText } from '../ui/dom';
 import { AccuracyRun } from './accuracy-run';
 import { type Controls, createControls } from './controls';
@@ -39,42 +37,12 @@ import { createPointTable, type PointTable } from './point-table';
 import { cameraMap, type Projector } from './projection';
 import { contextWireframes, type Polyline } from './scene';
 import { cameraOf, curveSpec, type SpaceViewState, sanitizeState } from './state';
+import { type SpaceViewHandle, type SpaceViewOptions, wasmSchemeFactory } from './view-handle';
 import { panelDisplay, WorkerLevels } from './worker-levels';
 
 export type { SpaceViewState } from './state';
 
-export interface SpaceViewHandle {
-  update(state: SpaceViewState): void;
-  /** Shows messages in the view's notice (e.g. why the page refused a change). */
-  notify(messages: readonly string[]): void;
-  /**
-   * Shown (true) or hidden (false) inside a page with other views: a hidden view gives up the
-   * test ids other views also use (`refined-curve`, `notice`) so that each stays unique.
-   */
-  setActive(active: boolean): void;
-  destroy(): void;
-}
-
-export interface SpaceViewOptions {
-  /** Defaults to the wasm core's Scheme. */
-  readonly makeScheme?: SchemeFactory;
-  /** Messages to show at mount, e.g. URL parameters that were ignored. */
-  readonly notices?: readonly string[];
-  /** The worker for panels too large for the page (default the page's shared one; null: none). */
-  readonly client?: RefineService | null;
-  /** Whether the view starts shown (default true). */
-  readonly active?: boolean;
-}
-
-export const wasmSchemeFactory: SchemeFactory = (points, arity, mask = null) => {
-  // The core's cache owns the scheme: nothing to free here.
-  const scheme = drawingSchemeOf(points, arity, mask);
-  return {
-    name: mask ? `your mask (a = ${mask.arity})` : schemeOf(points, arity).name(),
-    refine: (coords, levels) => scheme.refine(coords, 3, levels, true),
-    dispose: () => undefined,
-  };
-};
+export type { SpaceViewHandle, SpaceViewOptions } from './view-handle';
 
 class SpaceView implements SpaceViewHandle {
   private state: SpaceViewState;
@@ -105,6 +73,8 @@ class SpaceView implements SpaceViewHandle {
   private workerPictures = 0;
   /** Whether a panel for the worker waits for its canvas's size (read by the next draw) to be asked for. */
   private waitingForSizes = false;
+  /** The task right after a frame that draws a panel of the first picture (drawFirst), while it is due. */
+  private afterFrame: ReturnType<typeof setTimeout> | null = null;
   private readonly sizes = new PanelSizes();
 
   constructor(
@@ -313,10 +283,13 @@ class SpaceView implements SpaceViewHandle {
     return this.context.lines;
   }
 
-  /** Draws the panels `only` (default all), reading their sizes first (nothing is written before). */
-  private draw(only: readonly Panel[] = this.panels): void {
+  /**
+   * Draws the panels `only` (default all), reading their sizes first (nothing is written before)
+   * unless `measured` (read in this frame already).
+   */
+  private draw(only: readonly Panel[] = this.panels, measured = false): void {
     this.frame = 0;
-    this.sizes.measure(this.panels.map((p) => p.canvas));
+    if (!measured) this.sizes.measure(this.panels.map((p) => p.canvas));
     const options = { context: this.state.context ? this.contextLines() : null, exact: this.state.exact };
     const waited = this.waitingForSizes;
     const data = this.panelData();
@@ -343,11 +316,23 @@ class SpaceView implements SpaceViewHandle {
   /**
    * The first picture, a panel a frame, the control polygon first: drawing the four panels in one
    * frame, while the page's first layout and paint are still being made, was a task of 100 ms. The
-   * panels drawn before a change are drawn again once the last one is.
+   * sizes are read in the frame, and the panel is drawn in a task right after it: in the frame's
+   * own task, the drawing (20-40 ms for a = 1001) came on top of the style, layout and paint of
+   * the page still being built (25-80 ms). The panels drawn before a change are drawn again once
+   * the last one is.
    */
   private drawFirst(): void {
+    this.sizes.measure(this.panels.map((p) => p.canvas));
+    this.afterFrame = setTimeout(() => {
+      this.afterFrame = null;
+      this.drawFirstPanel();
+    }, 0);
+  }
+
+  private drawFirstPanel(): void {
     const next = this.panels[this.firstDrawn];
-    if (next) this.draw([next]);
+    if (next) this.draw([next], true);
+    else this.frame = 0;
     this.firstDrawn++;
     if (this.firstDrawn < this.panels.length) {
       this.frame = requestAnimationFrame(() => this.drawFirst());
@@ -380,6 +365,7 @@ class SpaceView implements SpaceViewHandle {
 
   destroy(): void {
     if (this.frame !== 0) cancelAnimationFrame(this.frame);
+    if (this.afterFrame !== null) clearTimeout(this.afterFrame);
     this.accuracy.stop();
     this.resizer?.disconnect();
     this.layout.root.remove();
