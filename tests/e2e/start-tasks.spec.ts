@@ -83,6 +83,47 @@ test("a 3D link reads its canvases' sizes only in animation frames, never in the
   expect(reads.outside).toBe(0);
 });
 
+test("a 3D link's first picture is drawn in the tasks after its frames, not in the frames' own", async ({ page }) => {
+  // Drawn in the animation frame, a panel of a = 1001 (20-40 ms) came on top of that frame's
+  // style, layout and paint of the page still being built: tasks of 70-110 ms.
+  await page.addInitScript(() => {
+    const w = window as unknown as { __inFrame: number; __after: number };
+    w.__inFrame = 0;
+    w.__after = 0;
+    let inFrame = false;
+    const raf = window.requestAnimationFrame.bind(window);
+    window.requestAnimationFrame = (cb) =>
+      raf((t) => {
+        inFrame = true;
+        try {
+          cb(t);
+        } finally {
+          inFrame = false;
+        }
+      });
+    // A panel's draw sets its canvas's size first (drawPanels): count where that happens.
+    const width = Object.getOwnPropertyDescriptor(HTMLCanvasElement.prototype, 'width') as PropertyDescriptor;
+    Object.defineProperty(HTMLCanvasElement.prototype, 'width', {
+      get(this: HTMLCanvasElement) {
+        return width.get?.call(this);
+      },
+      set(this: HTMLCanvasElement, v: number) {
+        if (this.hasAttribute('data-level')) {
+          if (inFrame) w.__inFrame++;
+          else w.__after++;
+        }
+        width.set?.call(this, v);
+      },
+    });
+  });
+  await page.goto('./?view=3d&curve=viviani');
+  await expect(page.getByTestId('refined-curve')).toHaveAttribute('data-point-count', '648');
+  await expect
+    .poll(() => page.evaluate(() => (window as unknown as { __after: number }).__after))
+    .toBeGreaterThanOrEqual(4);
+  expect(await page.evaluate(() => (window as unknown as { __inFrame: number }).__inFrame)).toBe(0);
+});
+
 test('the task that builds the 3D view makes none of its point rows: they all come a batch a task after', async ({
   page,
 }) => {
