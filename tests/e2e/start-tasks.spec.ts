@@ -19,6 +19,22 @@ async function watchPanelDraws(page: Page): Promise<() => Promise<string[][]>> {
   return () => page.evaluate(() => (window as unknown as { __drawn: string[][] }).__drawn);
 }
 
+/** Installed before the page's scripts: `window.__inAnimationFrame` is true while a frame callback runs. */
+function markAnimationFrames(): void {
+  const w = window as unknown as { __inAnimationFrame: boolean };
+  w.__inAnimationFrame = false;
+  const raf = window.requestAnimationFrame.bind(window);
+  window.requestAnimationFrame = (cb) =>
+    raf((t) => {
+      w.__inAnimationFrame = true;
+      try {
+        cb(t);
+      } finally {
+        w.__inAnimationFrame = false;
+      }
+    });
+}
+
 test('a 3D link draws its first picture a panel a task, the control polygon first', async ({ page }) => {
   // Its four panels drawn in one frame, with the page's first layout and paint, were a 100 ms task.
   const drawn = await watchPanelDraws(page);
@@ -45,25 +61,16 @@ test("a 3D link reads its canvases' sizes only in animation frames, never in the
 }) => {
   // Read while the view was being built, before the browser had laid it out, a size forced that
   // layout into the view's first task (40 ms with a 256-point table).
+  await page.addInitScript(markAnimationFrames);
   await page.addInitScript(() => {
     const w = window as unknown as { __outside: number; __inside: number };
     w.__outside = 0;
     w.__inside = 0;
-    let inFrame = false;
-    const raf = window.requestAnimationFrame.bind(window);
-    window.requestAnimationFrame = (cb) =>
-      raf((t) => {
-        inFrame = true;
-        try {
-          cb(t);
-        } finally {
-          inFrame = false;
-        }
-      });
+    const inFrame = (): boolean => (window as unknown as { __inAnimationFrame: boolean }).__inAnimationFrame;
     const width = Object.getOwnPropertyDescriptor(Element.prototype, 'clientWidth') as PropertyDescriptor;
     Object.defineProperty(HTMLCanvasElement.prototype, 'clientWidth', {
       get(this: HTMLCanvasElement) {
-        if (inFrame) w.__inside++;
+        if (inFrame()) w.__inside++;
         else w.__outside++;
         return width.get?.call(this);
       },
@@ -86,21 +93,12 @@ test("a 3D link reads its canvases' sizes only in animation frames, never in the
 test("a 3D link's first picture is drawn in the tasks after its frames, not in the frames' own", async ({ page }) => {
   // Drawn in the animation frame, a panel of a = 1001 (20-40 ms) came on top of that frame's
   // style, layout and paint of the page still being built: tasks of 70-110 ms.
+  await page.addInitScript(markAnimationFrames);
   await page.addInitScript(() => {
     const w = window as unknown as { __inFrame: number; __after: number };
     w.__inFrame = 0;
     w.__after = 0;
-    let inFrame = false;
-    const raf = window.requestAnimationFrame.bind(window);
-    window.requestAnimationFrame = (cb) =>
-      raf((t) => {
-        inFrame = true;
-        try {
-          cb(t);
-        } finally {
-          inFrame = false;
-        }
-      });
+    const inFrame = (): boolean => (window as unknown as { __inAnimationFrame: boolean }).__inAnimationFrame;
     // A panel's draw sets its canvas's size first (drawPanels): count where that happens.
     const width = Object.getOwnPropertyDescriptor(HTMLCanvasElement.prototype, 'width') as PropertyDescriptor;
     Object.defineProperty(HTMLCanvasElement.prototype, 'width', {
@@ -109,7 +107,7 @@ test("a 3D link's first picture is drawn in the tasks after its frames, not in t
       },
       set(this: HTMLCanvasElement, v: number) {
         if (this.hasAttribute('data-level')) {
-          if (inFrame) w.__inFrame++;
+          if (inFrame()) w.__inFrame++;
           else w.__after++;
         }
         width.set?.call(this, v);
