@@ -7,12 +7,22 @@ import { drawScene, type Scene } from '../draw/plane';
 import { type AppState, drawnArity } from '../state/state';
 import { setAttr } from '../ui/dom';
 import { LevelsLayer } from './levels-layer';
+import { ProgressiveCanvas } from './progressive-canvas';
 import { drawnCounts, type Picture } from './refiner';
 import type { Stage } from './stage';
 import { shownLevel } from './story';
 
 /** Per stage, while a point is dragged: the levels' bitmap, for frames in which only the polygon moved. */
 const dragLayers = new WeakMap<Stage, LevelsLayer>();
+/** Per stage: the picture being drawn over several frames, if it is heavy. */
+const progressive = new WeakMap<Stage, ProgressiveCanvas>();
+
+/**
+ * Set only by a browser test, before the page loads: every picture is drawn in one frame, so that
+ * the test can compare it with the one drawn over several.
+ */
+const oneFrameForTest = (): boolean =>
+  (globalThis as { __asubTestOneFramePictures?: boolean }).__asubTestOneFramePictures === true;
 
 export function drawCurvesOn(stage: Stage, s: AppState, picture: Picture, dragging = false): void {
   // Made when a drag starts, forgotten (with its bitmap) when it ends.
@@ -42,7 +52,14 @@ export function drawCurvesOn(stage: Stage, s: AppState, picture: Picture, draggi
       catmullRom: s.compare.kind === 'catmull-rom' ? s.shapes : null,
     };
     const copied = layer?.draw(ctx, scene, dpr) === true;
-    if (!copied) drawScene(canvasSurface(ctx), scene);
+    const frames =
+      progressive.get(stage) ?? new ProgressiveCanvas(canvas, oneFrameForTest() ? Number.POSITIVE_INFINITY : undefined);
+    progressive.set(stage, frames);
+    if (dragging) {
+      // A drag's frame draws its picture whole: the next frame brings another one.
+      frames.cancel();
+      if (!copied) drawScene(canvasSurface(ctx), scene);
+    } else frames.draw(ctx, (surface) => drawScene(surface, scene));
     // Whether this frame's levels came from the drag's bitmap (tests compare such a frame).
     setAttr(canvas, 'data-levels-copied', String(copied));
   }
