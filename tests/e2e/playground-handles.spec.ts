@@ -94,7 +94,21 @@ test('the stencil of a refined point lights up its control points in a late batc
   expect(lit).toEqual(['63', '63', '63']);
 });
 
-test('a 2,000-point link makes its circles a batch per task while it loads', async ({ page }) => {
+/** Counts the control-point circles made inside animation-frame callbacks (the frames' own tasks). */
+function countCirclesInFrames(): void {
+  const w = window as unknown as { __inFrames: number };
+  w.__inFrames = 0;
+  const circles = () => document.querySelectorAll('[data-testid="control-point"]').length;
+  const raf = window.requestAnimationFrame.bind(window);
+  window.requestAnimationFrame = (cb) =>
+    raf((t) => {
+      const before = circles();
+      cb(t);
+      w.__inFrames += Math.max(0, circles() - before);
+    });
+}
+
+test('a 2,000-point link makes its circles a batch per task while it loads, none in a frame', async ({ page }) => {
   test.setTimeout(120_000);
   await page.goto('./?view=2d&pts=3&a=3&lv=1&p=0,0;1,0;1,1');
   await page.getByTestId('import-text').fill(bigPolygon());
@@ -104,10 +118,13 @@ test('a 2,000-point link makes its circles a batch per task while it loads', asy
   await page.waitForTimeout(400); // the throttled URL writer's last write
   const url = page.url();
   await page.addInitScript(countBatches);
+  await page.addInitScript(countCirclesInFrames);
   await page.goto('about:blank');
   await page.goto(url);
   await allMade(page, 2000);
   const made = await batches(page);
   expect(Math.max(...made)).toBeLessThanOrEqual(NEW_HANDLES_PER_TASK);
   expect(made.reduce((a, b) => a + b, 0)).toBe(2000);
+  // The frame that draws the first picture makes none of them: each batch is in the task after a frame.
+  expect(await page.evaluate(() => (window as unknown as { __inFrames: number }).__inFrames)).toBe(0);
 });

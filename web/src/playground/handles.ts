@@ -193,7 +193,14 @@ export class HandleLayer {
 
   draw(s: AppState, host: HandleHost): void {
     this.todo = { s, host };
-    this.step();
+    // More circles to make than a batch: none in this task, the frame's own, which draws the curves
+    // and lays out the page (the first 250 circles of a 2,000-point link added 10-15 ms to it).
+    const points = s.shapes.reduce((n, shape) => n + shape.length, 0);
+    if (points - this.g.selectAll('circle').size() > NEW_HANDLES_PER_TASK) {
+      this.cancelNext();
+      this.cancelNext = afterNextFrame(this.step);
+      setAttr(this.g.node() as SVGGElement, 'data-pending', String(this.pending));
+    } else this.step();
   }
 
   private readonly step = (): void => {
