@@ -1,6 +1,7 @@
 // How a link's start is cut into tasks (no task over 100 ms on the main thread): counted in work per
 // task (a mutation observer's delivery is one task's changes), never timed.
 import { expect, type Page, test } from '@playwright/test';
+import { bigPolygon } from '../fixtures/polygons';
 
 /** The canvases (by data-level) whose size was set in each delivery: a panel's first draw sets it. */
 async function watchPanelDraws(page: Page): Promise<() => Promise<string[][]>> {
@@ -191,4 +192,38 @@ test('a scaling link computes its curves a task each after the view is built, th
   expect(seen.tabs).toBeGreaterThan(0);
   // Three curves, a task each, then the plot in a task of its own.
   expect(seen.plot - seen.tabs).toBeGreaterThanOrEqual(4);
+});
+
+test("a link's first picture goes to the worker from 20,000 points; a later edit of it is refined on the page", async ({
+  page,
+}) => {
+  test.setTimeout(120_000);
+  // The 2,000-point polygon at level 3 (54,000 points, under the 200,000 from which an edit goes
+  // to the worker): pasted into an open page, it is refined on the page.
+  await page.goto('./?view=2d&pts=3&a=3&lv=3&p=0,0;1,0;1,1');
+  await page.getByTestId('import-text').fill(bigPolygon());
+  await page.getByTestId('import-apply').click();
+  const curve = page.getByTestId('refined-curve');
+  await expect(curve).toHaveAttribute('data-point-count', '54000', { timeout: 30_000 });
+  await expect.poll(() => page.url()).toContain('#z=');
+  await page.waitForTimeout(400); // the throttled URL writer's last write
+  const url = page.url();
+  expect(await curve.getAttribute('data-worker-jobs')).toBe('0');
+
+  // Opened as a link, the same picture is the view's first: the worker makes it.
+  await page.goto('about:blank');
+  await page.goto(url);
+  await expect(curve).toHaveAttribute('data-point-count', '54000', { timeout: 30_000 });
+  await expect(curve).not.toHaveAttribute('data-pictures', '0', { timeout: 30_000 });
+  await expect(curve).toHaveAttribute('data-refining', 'false', { timeout: 30_000 });
+  expect(await curve.getAttribute('data-worker-jobs')).toBe('1');
+
+  // Moving one of its points afterwards is refined here, at once, as before.
+  const pictures = Number(await curve.getAttribute('data-pictures'));
+  const point = page.locator('[data-key="0:0"]');
+  await point.focus();
+  await page.keyboard.press('ArrowRight');
+  await expect.poll(async () => Number(await curve.getAttribute('data-pictures'))).toBeGreaterThan(pictures);
+  await expect(curve).toHaveAttribute('data-refining', 'false');
+  expect(await curve.getAttribute('data-worker-jobs')).toBe('1');
 });

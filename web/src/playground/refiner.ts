@@ -37,6 +37,12 @@ export interface ShapeLevels {
 
 /** Output points of one polygon at or above which it is refined in the worker, not on the main thread. */
 export const WORKER_THRESHOLD = 200_000;
+/**
+ * The same for the view's first picture, which no drag waits for: while a link opens, the core's
+ * code on the page is still cold, and a 2,000-point polygon at level 3 (54,000 points) refined
+ * here took 10-15 ms of the first frame's task.
+ */
+export const FIRST_PICTURE_THRESHOLD = 20_000;
 
 export interface RefinerOptions {
   /** Called when a result from the worker arrived: draw again. */
@@ -259,7 +265,7 @@ export class Refiner {
       if (this.needsWork(`${layer}:${i}`, s, key, levels, closed))
         work += refinedCount(s.length, arity, levels, closed);
     });
-    const offload = work >= this.threshold;
+    const offload = work >= (this.shown === 0 ? Math.min(this.threshold, FIRST_PICTURE_THRESHOLD) : this.threshold);
     const out = shapes.map((s, i) =>
       this.shape(s, points, arity, levels, closed, `${layer}:${i}`, offload, view, mask),
     );
