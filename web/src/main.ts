@@ -167,7 +167,7 @@ async function main(): Promise<void> {
   // table and readouts: 30 ms for a = 1001); the design panel, once its code is here; the shown view, once the shell is
   // laid out; the link's first write (history.replaceState took 15 ms under load).
   // The link's scheme first, a small part a task (core/schemes.ts): the side panel and the view read it.
-  await prepareScheme(store.get().points, store.get().arity, nextTask);
+  await prepareScheme(store.get().points, store.get().arity, nextTask, store.get().levels);
   await nextTask();
   panel.update(store.get());
   exportPanel.update(store.get());

@@ -77,10 +77,16 @@ export function schemeOf(points: number, arity: number): Scheme {
  * Makes the scheme (points, arity) in the cache a small part at a time, and resolves when it is
  * made. The core makes a scheme's exact mask and its drawing rules at their first use (60 ms in
  * one call for 12 points at a = 1000 on a page); asked for with `prepareStep` after each
- * `between` (the page's next task), they take a few milliseconds a task. An invalid pair resolves
- * at once (its readouts say why).
+ * `between` (the page's next task), they take a few milliseconds a task. Then, in a task of its
+ * own, a square is refined to `levels` (fewer where that is over 4,096 points). An invalid pair
+ * resolves at once (its readouts say why).
  */
-export async function prepareScheme(points: number, arity: number, between: () => Promise<void>): Promise<void> {
+export async function prepareScheme(
+  points: number,
+  arity: number,
+  between: () => Promise<void>,
+  levels = 0,
+): Promise<void> {
   try {
     schemeOf(points, arity);
   } catch {
@@ -89,7 +95,23 @@ export async function prepareScheme(points: number, arity: number, between: () =
   // Asked for by key each time: the cache may have dropped it meanwhile (and makes it again).
   do await between();
   while (!schemeOf(points, arity).prepareStep());
+  // A square refined to the view's level (at most WARM_UP_POINTS points) in a task of its own makes
+  // the scheme's composite rules and has the browser compile the kernels' code, both at their first
+  // use: 10-15 ms of the first frame's task for a 3-point polygon at level 5.
+  let warmLevels = 0;
+  while (warmLevels < levels && 4 * arity ** (warmLevels + 1) <= WARM_UP_POINTS) warmLevels++;
+  if (warmLevels < 2) return;
+  await between();
+  try {
+    schemeOf(points, arity).refine(WARM_UP_SQUARE, 2, warmLevels, true);
+  } catch {
+    // Refused: the first picture says why.
+  }
 }
+
+/** The polygon the kernels are first run on, at the start, and the most points it is refined to. */
+const WARM_UP_SQUARE = new Float64Array([0, 0, 1, 0, 1, 1, 0, 1]);
+const WARM_UP_POINTS = 4096;
 
 /** A typed mask as the core holds it. Throws the core's Error on an invalid mask. */
 export function userMaskOf(m: MaskSpec): UserMask {

@@ -4,7 +4,7 @@
 
 import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
-import { beforeAll, describe, expect, it } from 'vitest';
+import { beforeAll, describe, expect, it, vi } from 'vitest';
 import { initSync, Scheme } from '../../../core-rs/pkg/asub.js';
 import { prepareScheme, schemeOf } from '../../src/core/schemes';
 
@@ -54,6 +54,32 @@ describe('a scheme made a part at a time', () => {
     expect(midway.weights()).toEqual(whole.weights());
     midway.free();
     whole.free();
+  });
+
+  it("then refines a square at the view's level once, in a task of its own (at most 4,096 points)", async () => {
+    const refine = vi.spyOn(Scheme.prototype, 'refine');
+    try {
+      const tasks: string[] = [];
+      await prepareScheme(
+        5,
+        3,
+        async () => {
+          tasks.push(`task after ${refine.mock.calls.length} refinements`);
+        },
+        9,
+      );
+      // The mask, its rounding and drawing rules; then the square: 4 * 3^6 = 2,916 points (3^7: 8,748).
+      expect(tasks).toEqual(['task after 0 refinements', 'task after 0 refinements', 'task after 0 refinements']);
+      expect(refine.mock.calls).toHaveLength(1);
+      const [coords, dim, levels, closed] = refine.mock.calls[0];
+      expect([Array.from(coords), dim, levels, closed]).toEqual([[0, 0, 1, 0, 1, 1, 0, 1], 2, 6, true]);
+      // Without levels, or where even two levels pass 4,096 points, nothing is refined.
+      await prepareScheme(4, 2, async () => undefined);
+      await prepareScheme(3, 101, async () => undefined, 4);
+      expect(refine.mock.calls).toHaveLength(1);
+    } finally {
+      refine.mockRestore();
+    }
   });
 
   it('the drawing calls before the mask give what they give after it (budget, refinement, mask)', () => {
