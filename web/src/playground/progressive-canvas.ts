@@ -2,10 +2,11 @@
 // rasterises a canvas's strokes when the frame is committed, in the main thread's task, at about a
 // microsecond a segment for the levels' 1.2-2 px lines: the 64 polygons of 31 points at level 5
 // (32,000-73,000 segments after the worker's reduction, with the view) took 33-57 ms a frame, on
-// top of the frame's own script. The drawn levels are the page's own arrays (copies from the core
-// or the worker), so that a call made a frame later draws what it would have drawn at once. So a picture's drawing calls stop for the frame once SEGMENTS_PER_FRAME segments are
-// drawn, and the others follow, in order and on the same bitmap, in the next frames' callbacks. A
-// new drawing replaces the rest of an old one. Smaller pictures (most) are drawn in one frame.
+// top of the frame's own script. So a picture's drawing calls stop for the frame once
+// SEGMENTS_PER_FRAME segments are drawn, and the others follow, in order and on the same bitmap,
+// in the next frames' callbacks. A new drawing replaces the rest of an old one. Smaller pictures
+// (most) are drawn in one frame. The levels drawn are the page's own arrays (copies from the core
+// or the worker), so a call made a frame later draws what it would have drawn at once.
 
 import { canvasSurface } from '../draw/canvas-surface';
 import { recordingSurface } from '../draw/recording-surface';
