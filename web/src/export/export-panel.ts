@@ -136,7 +136,7 @@ export class ExportPanel {
     if (format === 'svg') {
       downloadText(buildSvg(scene), name, 'image/svg+xml');
       return count > SVG_WARN_POINTS
-        ? `The SVG holds all ${formatCount(count)} points: it is large and may open slowly. The PNG ` + `is lighter.`
+        ? `The SVG holds all ${formatCount(count)} points: it is large and may open slowly. The PNG is lighter.`
         : null;
     }
     if (format === 'png') downloadBlob(await renderPng(scene), name);
