@@ -17,8 +17,8 @@
 //!
 //! A pair of coordinates is one vector, `(x, y)`, of sums or differences, times weights in both
 //! lanes; an odd last coordinate is `(s_t, d_t)` times `(alpha_t, beta_t)`, so that every lane
-//! is busy in 3D too. Blocks are made in a small staging buffer and copied out in order
-//! ([`STAGED_VALUES`]).
+//! is busy in 3D too. Blocks written in more than one pass are made in a small staging buffer
+//! and copied out in order ([`STAGED_VALUES`]); the others go straight to the output.
 
 use super::composite::Composite;
 use wide::f64x2;
@@ -140,16 +140,21 @@ impl<const H: usize> Window<H> {
     }
 }
 
-/// Values made in the staging buffer before they are copied to the output: 64 KiB, which stays
-/// in the core's own caches. The folded kernel writes a block from both ends at once; straight
-/// into a large output that is not in cache, those two streams of stores ran slower than the
-/// direct kernel's one (3D ternary 5-point, L = 6, in wasm, the output evicted between runs:
-/// direct 3.4 ms, folded 3.8-4.3 ms; staged 3.4 ms), and in cache staging costs little.
+/// Values made in the staging buffer before they are copied to the output (64 KiB), when the
+/// rows are gone over once per coordinate pair and a point has more than two coordinates: each
+/// cache line of a block is then written in two passes (the pairs, then the rest), which ran
+/// far slower straight into an output that is not in cache than made in the stage and copied
+/// out (3D ternary 5-point, L = 6, in wasm: 4.2-4.3 ms straight, 3.1-3.2 ms staged). Where a
+/// pass writes every value of a block once (one or two coordinates, or one pass over the rows)
+/// the values go straight to the output, which was faster: in wasm the binary 4-point case
+/// (L = 8, 4 MB, taking turns with a copy and a fill) 0.31-0.33 ms straight, 0.39 ms staged;
+/// natively, repeated back to back, 0.23 and 0.31 ms, and 3D 1.2 and 1.7 ms (taking turns with
+/// `npm run bench`'s other contenders, the two were alike within its noise).
 const STAGED_VALUES: usize = 8192;
 
-/// Block by block, a staging buffer at a time: the window folded once, then the mirror pairs of
-/// rows, written as `A + B` at the left row and `A - B` at its mirror, in the passes
-/// [`PASS_PER_PAIR`] describes.
+/// Block by block: the window folded once, then the mirror pairs of rows, written as `A + B` at
+/// the left row and `A - B` at its mirror, in the passes [`PASS_PER_PAIR`] describes; through the
+/// staging buffer when those passes are more than one ([`STAGED_VALUES`]).
 fn folded_blocks<const D: usize, const H: usize, const BY_PAIR: bool>(
     c: &Composite,
     f: &Folded,
@@ -162,10 +167,17 @@ fn folded_blocks<const D: usize, const H: usize, const BY_PAIR: bool>(
     }
     debug_assert_eq!(2 * H, c.width);
     let block = c.rows() * D;
+    let out = &mut dst[ks.start * block..ks.end * block];
+    if !(BY_PAIR && D > 2) {
+        for (new, k) in out.chunks_exact_mut(block).zip(ks) {
+            fold_block::<D, H, BY_PAIR>(c, f, src, k, new);
+        }
+        return;
+    }
     let stage_len = (STAGED_VALUES / block).max(1) * block;
     let mut stage = vec![0.0; stage_len];
     let mut k = ks.start;
-    for chunk in dst[ks.start * block..ks.end * block].chunks_mut(stage_len) {
+    for chunk in out.chunks_mut(stage_len) {
         let staged = &mut stage[..chunk.len()];
         for new in staged.chunks_exact_mut(block) {
             fold_block::<D, H, BY_PAIR>(c, f, src, k, new);
