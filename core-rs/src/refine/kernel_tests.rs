@@ -5,7 +5,7 @@
 
 use super::composite::Composite;
 use super::kernels::interior_composite;
-use super::mirror::{interior_folded_by, MIN_FOLDED_WIDTH, PASS_PER_PAIR};
+use super::mirror::{interior_folded_by, mirror_buffered, MIN_FOLDED_WIDTH};
 use super::*;
 
 /// The sum the kernels make for one row: the weights of the segment's window (zeros where the
@@ -131,10 +131,15 @@ fn check<const D: usize>(c: &Composite, label: &str) {
         interior_composite::<D>(c, &src, &mut got, ks.clone());
         let mut outputs = vec![("", got)];
         if let Some(f) = &c.folded {
-            // The passes of the other target (one per coordinate pair in wasm, one natively).
+            // The other way of writing the mirrored rows (buffered in wasm but in 2D; natively
+            // from both ends).
             let mut other = vec![f64::NAN; want.len()];
-            interior_folded_by::<D, { !PASS_PER_PAIR }>(c, f, &src, &mut other, ks.clone());
-            outputs.push((" (the other target's passes)", other));
+            if mirror_buffered(D) {
+                interior_folded_by::<D, false>(c, f, &src, &mut other, ks.clone());
+            } else {
+                interior_folded_by::<D, true>(c, f, &src, &mut other, ks.clone());
+            }
+            outputs.push((" (the other way of writing the mirrored rows)", other));
         }
         let from = ks.start * c.rows() * D;
         for (passes, got) in outputs {

@@ -17,8 +17,8 @@
 //!
 //! A pair of coordinates is one vector, `(x, y)`, of sums or differences, times weights in both
 //! lanes; an odd last coordinate is `(s_t, d_t)` times `(alpha_t, beta_t)`, so that every lane
-//! is busy in 3D too. Blocks written in more than one pass are made in a small staging buffer
-//! and copied out in order ([`STAGED_VALUES`]); the others go straight to the output.
+//! is busy in 3D too. The mirrored rows go straight to the output or, where that was faster, to
+//! a buffer copied in after the left half ([`mirror_buffered`]).
 
 use super::composite::Composite;
 use wide::f64x2;
@@ -28,7 +28,7 @@ use wide::f64x2;
 /// folding saved nothing measurable (2D ternary 3-point, L = 8, 6.6M points, in wasm: direct
 /// 15-19 ms, folded 16-17 ms, on a loaded machine). From 6 points on it pays: binary 4-point,
 /// L = 8, direct 0.36 ms, folded 0.24 ms; 3D ternary 5-point, L = 6, 2.2-2.4 ms and 1.5-1.8 ms
-/// (output in cache; see [`STAGED_VALUES`] for one that is not).
+/// (output in cache; see [`mirror_buffered`] for one that is not).
 pub(super) const MIN_FOLDED_WIDTH: usize = 6;
 
 /// The mirror pairs of a composite rule, folded.
@@ -77,14 +77,18 @@ impl Folded {
     }
 }
 
-/// How the folded kernel goes over a block's rows: in one pass, all coordinates of a row at once
-/// (the whole window in registers, `D H` vectors: fastest natively), or in one pass per pair of
-/// coordinates and one for an odd last coordinate (`2 H` vectors: fastest in wasm, whose
-/// optimising compiler spilled the 12 vectors of a 3D 5-point window to the stack). 3D ternary
-/// 5-point, L = 6, output in cache: in wasm 1.53-1.69 ms in one pass, 1.34-1.47 ms by pairs;
-/// natively about 500M and 430M points/s. Both make every coordinate with the same operations in
-/// the same order, so the same bits (`kernel_tests` checks both).
-pub(super) const PASS_PER_PAIR: bool = cfg!(target_arch = "wasm32");
+/// Whether a block's mirrored rows (`A - B`, the right half) are made in a buffer of their own
+/// and copied in after the left half and the middle row, so that the block is written in one
+/// ascending stream of stores, rather than written where they belong, from both ends at once.
+/// In wasm the stream was faster for every dimension but two (3D ternary 5-point, L = 6, the
+/// output not in cache: 2.9-3.1 ms, against 3.0-3.2 ms for the former passes by coordinate pair
+/// through a 64 KiB stage, and in cache 2.4 against 2.6 ms; 1D, L = 7: 3.4 against 4.5 ms
+/// written from both ends; 4D 3.7 against 3.8-4.0 ms); in 2D both ends at once was as fast or
+/// faster (binary 4-point, L = 8: 0.31-0.34 against 0.33-0.34 ms). Natively, with the whole
+/// window in registers, from both ends (3D in cache 1.4 ms, through the buffer 1.7 ms).
+pub(super) const fn mirror_buffered(dim: usize) -> bool {
+    cfg!(target_arch = "wasm32") && dim != 2
+}
 
 /// Writes the `a^K` new points of each coarse `k` in `ks` with the folded rule of `c`.
 pub(super) fn interior_folded<const D: usize>(
@@ -94,11 +98,15 @@ pub(super) fn interior_folded<const D: usize>(
     dst: &mut [f64],
     ks: std::ops::Range<usize>,
 ) {
-    interior_folded_by::<D, PASS_PER_PAIR>(c, f, src, dst, ks)
+    if mirror_buffered(D) {
+        interior_folded_by::<D, true>(c, f, src, dst, ks)
+    } else {
+        interior_folded_by::<D, false>(c, f, src, dst, ks)
+    }
 }
 
-/// [`interior_folded`] with the passes chosen (see [`PASS_PER_PAIR`]).
-pub(super) fn interior_folded_by<const D: usize, const BY_PAIR: bool>(
+/// [`interior_folded`] with the mirrored rows buffered or not (see [`mirror_buffered`]).
+pub(super) fn interior_folded_by<const D: usize, const BUFFERED: bool>(
     c: &Composite,
     f: &Folded,
     src: &[f64],
@@ -106,10 +114,10 @@ pub(super) fn interior_folded_by<const D: usize, const BY_PAIR: bool>(
     ks: std::ops::Range<usize>,
 ) {
     match f.half {
-        3 => folded_blocks::<D, 3, BY_PAIR>(c, f, src, dst, ks),
-        4 => folded_blocks::<D, 4, BY_PAIR>(c, f, src, dst, ks),
-        5 => folded_blocks::<D, 5, BY_PAIR>(c, f, src, dst, ks),
-        _ => folded_blocks::<D, 6, BY_PAIR>(c, f, src, dst, ks),
+        3 => folded_blocks::<D, 3, BUFFERED>(c, f, src, dst, ks),
+        4 => folded_blocks::<D, 4, BUFFERED>(c, f, src, dst, ks),
+        5 => folded_blocks::<D, 5, BUFFERED>(c, f, src, dst, ks),
+        _ => folded_blocks::<D, 6, BUFFERED>(c, f, src, dst, ks),
     }
 }
 
@@ -140,22 +148,10 @@ impl<const H: usize> Window<H> {
     }
 }
 
-/// Values made in the staging buffer before they are copied to the output (64 KiB), when the
-/// rows are gone over once per coordinate pair and a point has more than two coordinates: each
-/// cache line of a block is then written in two passes (the pairs, then the rest), which ran
-/// far slower straight into an output that is not in cache than made in the stage and copied
-/// out (3D ternary 5-point, L = 6, in wasm: 4.2-4.3 ms straight, 3.1-3.2 ms staged). Where a
-/// pass writes every value of a block once (one or two coordinates, or one pass over the rows)
-/// the values go straight to the output, which was faster: in wasm the binary 4-point case
-/// (L = 8, 4 MB, taking turns with a copy and a fill) 0.31-0.33 ms straight, 0.39 ms staged;
-/// natively, repeated back to back, 0.23 and 0.31 ms, and 3D 1.2 and 1.7 ms (taking turns with
-/// `npm run bench`'s other contenders, the two were alike within its noise).
-const STAGED_VALUES: usize = 8192;
-
-/// Block by block: the window folded once, then the mirror pairs of rows, written as `A + B` at
-/// the left row and `A - B` at its mirror, in the passes [`PASS_PER_PAIR`] describes; through the
-/// staging buffer when those passes are more than one ([`STAGED_VALUES`]).
-fn folded_blocks<const D: usize, const H: usize, const BY_PAIR: bool>(
+/// Block by block: the window folded once, then the mirror pairs of rows, `A + B` at the left
+/// row and `A - B` at its mirror (through one buffer, reused from block to block, when
+/// `BUFFERED`).
+fn folded_blocks<const D: usize, const H: usize, const BUFFERED: bool>(
     c: &Composite,
     f: &Folded,
     src: &[f64],
@@ -167,34 +163,21 @@ fn folded_blocks<const D: usize, const H: usize, const BY_PAIR: bool>(
     }
     debug_assert_eq!(2 * H, c.width);
     let block = c.rows() * D;
-    let out = &mut dst[ks.start * block..ks.end * block];
-    if !(BY_PAIR && D > 2) {
-        for (new, k) in out.chunks_exact_mut(block).zip(ks) {
-            fold_block::<D, H, BY_PAIR>(c, f, src, k, new);
-        }
-        return;
-    }
-    let stage_len = (STAGED_VALUES / block).max(1) * block;
-    let mut stage = vec![0.0; stage_len];
-    let mut k = ks.start;
-    for chunk in out.chunks_mut(stage_len) {
-        let staged = &mut stage[..chunk.len()];
-        for new in staged.chunks_exact_mut(block) {
-            fold_block::<D, H, BY_PAIR>(c, f, src, k, new);
-            k += 1;
-        }
-        chunk.copy_from_slice(staged);
+    let mut mirror = vec![0.0; if BUFFERED { f.pairs * D } else { 0 }];
+    for (new, k) in dst[ks.start * block..ks.end * block].chunks_exact_mut(block).zip(ks) {
+        fold_block::<D, H, BUFFERED>(c, f, src, k, new, &mut mirror);
     }
 }
 
 /// The `a^K` new points of coarse `k` into `block`.
 #[inline(always)]
-fn fold_block<const D: usize, const H: usize, const BY_PAIR: bool>(
+fn fold_block<const D: usize, const H: usize, const BUFFERED: bool>(
     c: &Composite,
     f: &Folded,
     src: &[f64],
     k: usize,
     block: &mut [f64],
+    mirror: &mut [f64],
 ) {
     let (weights, middle) = f.weights.split_at(f.pairs * 3 * H);
     let first = (k as i64 + c.lo) as usize;
@@ -204,45 +187,41 @@ fn fold_block<const D: usize, const H: usize, const BY_PAIR: bool>(
     let span = f.pairs * D;
     let (left, rest) = new.split_at_mut(span);
     let (centre, right) = rest.split_at_mut(rest.len() - span);
-    if BY_PAIR {
-        for j in 0..D.div_ceil(2) {
-            fold_rows::<D, H>(&window, (weights, middle), (left, centre, right), j..j + 1);
-        }
+    if BUFFERED {
+        fold_rows::<D, H>(&window, (weights, middle), (left, centre, mirror));
+        right.copy_from_slice(mirror);
     } else {
-        fold_rows::<D, H>(&window, (weights, middle), (left, centre, right), 0..D.div_ceil(2));
+        fold_rows::<D, H>(&window, (weights, middle), (left, centre, right));
     }
 }
 
-/// The coordinate pairs `pairs` (pair `j` is coordinates `2j, 2j+1`, or the odd last one alone)
-/// of every mirror pair of rows (`left` and `right`, with `weights`), and of the middle row
-/// (`centre`, with `middle`) if there is one.
+/// Every mirror pair of rows (`left` and `right`, with `weights`), and the middle row (`centre`,
+/// with `middle`) if there is one.
 #[inline(always)]
 fn fold_rows<const D: usize, const H: usize>(
     window: &Window<H>,
     (weights, middle): (&[f64x2], &[f64x2]),
     (left, centre, right): (&mut [f64], &mut [f64], &mut [f64]),
-    pairs: std::ops::Range<usize>,
 ) {
     let rows = left.chunks_exact_mut(D).zip(right.rchunks_exact_mut(D)).zip(weights.chunks_exact(3 * H));
     for ((l, r), w) in rows {
-        fold_row::<D, H>(window, w, pairs.clone(), l, Some(r));
+        fold_row::<D, H>(window, w, l, Some(r));
     }
     if !middle.is_empty() {
-        fold_row::<D, H>(window, middle, pairs, centre, None);
+        fold_row::<D, H>(window, middle, centre, None);
     }
 }
 
-/// The coordinate pairs `pairs` of one mirror pair of rows: `A + B` into `left`, `A - B` into
-/// `mirror` (none for the middle row, its own mirror).
+/// One mirror pair of rows, coordinate pair by coordinate pair (`2j, 2j+1`, or an odd last one
+/// alone): `A + B` into `left`, `A - B` into `mirror` (none for the middle row, its own mirror).
 #[inline(always)]
 fn fold_row<const D: usize, const H: usize>(
     window: &Window<H>,
     w: &[f64x2],
-    pairs: std::ops::Range<usize>,
     left: &mut [f64],
     mut mirror: Option<&mut [f64]>,
 ) {
-    for j in pairs {
+    for j in 0..D.div_ceil(2) {
         if 2 * j + 1 < D {
             let (plus, minus) = fold_pair::<H>(w, &window.sums, &window.diffs, j);
             left[2 * j..2 * j + 2].copy_from_slice(&plus);
