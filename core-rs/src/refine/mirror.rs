@@ -80,7 +80,7 @@ impl Folded {
 /// Whether a block's mirrored rows (`A - B`, the right half) are made in a buffer of their own
 /// and copied in after the left half and the middle row, so that the block is written in one
 /// ascending stream of stores, rather than written where they belong, from both ends at once.
-/// In wasm the stream was faster for every dimension but two (3D ternary 5-point, L = 6, the
+/// In wasm the stream was faster in every dimension except 2D (3D ternary 5-point, L = 6, the
 /// output not in cache: 2.9-3.1 ms, against 3.0-3.2 ms for the former passes by coordinate pair
 /// through a 64 KiB stage, and in cache 2.4 against 2.6 ms; 1D, L = 7: 3.4 against 4.5 ms
 /// written from both ends; 4D 3.7 against 3.8-4.0 ms); in 2D both ends at once was as fast or

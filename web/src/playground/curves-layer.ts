@@ -52,9 +52,11 @@ export function drawCurvesOn(stage: Stage, s: AppState, picture: Picture, draggi
       catmullRom: s.compare.kind === 'catmull-rom' ? s.shapes : null,
     };
     const copied = layer?.draw(ctx, scene, dpr) === true;
-    const frames =
-      progressive.get(stage) ?? new ProgressiveCanvas(canvas, oneFrameForTest() ? Number.POSITIVE_INFINITY : undefined);
-    progressive.set(stage, frames);
+    let frames = progressive.get(stage);
+    if (!frames) {
+      frames = new ProgressiveCanvas(canvas, oneFrameForTest() ? Number.POSITIVE_INFINITY : undefined);
+      progressive.set(stage, frames);
+    }
     if (dragging) {
       // A drag's frame draws its picture whole: the next frame brings another one.
       frames.cancel();
