@@ -4,7 +4,8 @@
 // size (the bandwidth reference) and a fill of that size (the floor of writing it), medians of
 // several runs after a warm-up. All but @thi.ng take turns run by run (see timeTogether), the
 // native core in a process of its own; the ratios pair the contenders round by round (see
-// pairedRatio).
+// pairedRatio). Under the table, for each case that missed wasm/copy >= 0.8 (every case with
+// BENCH_BREAKDOWN=1), where its time went (see breakdown.ts).
 
 import { execFileSync, spawn } from 'node:child_process';
 import { readFileSync } from 'node:fs';
@@ -12,6 +13,7 @@ import { cpus } from 'node:os';
 import { createInterface } from 'node:readline';
 import { SUBDIV_DLG, subdivide } from '@thi.ng/geom-subdiv-curve';
 import { initSync, Scheme } from '../core-rs/pkg/asub.js';
+import { breakdown } from './breakdown.js';
 import { rowsFromMask, TsRefiner } from './refine-ts.js';
 import { median, pairedRatio, RUNS, time, timeTogether, WARM_UP_MS } from './timing.js';
 
@@ -126,6 +128,7 @@ const measured: {
   ratios: { ts: number; native: number; copy: number; fill: number };
   diff: string;
 }[] = [];
+const breakdowns: string[] = [];
 for (const c of CASES) {
   const scheme = new Scheme(c.points, c.arity);
   scheme.setBudget(1e9);
@@ -186,6 +189,11 @@ for (const c of CASES) {
     fill: pairedRatio(t.wasm, t.fill),
   };
   oneLevel.free();
+  // A case that misses the copy goal (every case with BENCH_BREAKDOWN=1): where its time goes,
+  // measured now (see breakdown.ts).
+  if (ratios.copy < 0.8 || process.env.BENCH_BREAKDOWN === '1') {
+    breakdowns.push(...(await breakdown(c, scheme, coords)));
+  }
 
   let thingRate = NaN;
   if (c.thing) {
@@ -267,6 +275,7 @@ console.log(
   `goal (every case wasm/copy >= 0.80x and wasm/native >= 0.85x in one run): ` +
     (short.length === 0 ? 'met in this run' : `not met in this run (${short.join('; ')})`),
 );
+for (const line of breakdowns) console.log(line);
 
 // Mask generation at a large arity. The constructor makes nothing yet (a Scheme makes its mask
 // at first use, so that a page can make it a task at a time): ask for it.
