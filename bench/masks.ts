@@ -1,16 +1,16 @@
 // The library's approximating masks against @thi.ng/geom-subdiv-curve: Chaikin's corner cutting and
 // the cubic B-spline, closed 2D, 1000 points refined 8 times. Output points per second of the wasm
 // core's UserMask (composite passes, result read in place), the plain TypeScript kernel and
-// @thi.ng's SUBDIV_CHAIKIN / SUBDIV_CUBIC, medians after warm-ups, contenders taking turns. The
-// outputs are checked equal to rounding (@thi.ng's closed polygon starts at another index: the
-// comparison finds the cyclic shift). A script: it prints figures and asserts nothing about speed.
+// @thi.ng's SUBDIV_CHAIKIN / SUBDIV_CUBIC, medians after a timed warm-up, contenders taking turns
+// (bench/timing.ts). The outputs are checked equal to rounding (@thi.ng's closed polygon starts at
+// another index: the comparison finds the cyclic shift). A script: it prints figures and asserts nothing about speed.
 
 import { readFileSync } from 'node:fs';
 import { SUBDIV_CHAIKIN, SUBDIV_CUBIC, subdivide } from '@thi.ng/geom-subdiv-curve';
 import { initSync, UserMask } from '../core-rs/pkg/asub.js';
 import { rowsFromMask, TsRefiner } from './refine-ts.js';
+import { median, RUNS, timeTogether } from './timing.js';
 
-const RUNS = Number(process.env.BENCH_RUNS ?? 7);
 const N = 1000;
 const LEVELS = 8;
 const root = new URL('../', import.meta.url);
@@ -34,21 +34,6 @@ function polygon(n: number): Float64Array {
     out[2 * i + 1] = Math.cos(2 * t) * (1 + 0.1 * Math.sin(7 * t));
   }
   return out;
-}
-
-/** Median seconds of each contender, `RUNS` rounds after two warm-up rounds, in turn. */
-function timeTogether<K extends string>(contenders: Record<K, () => unknown>, runs = RUNS): Record<K, number> {
-  const names = Object.keys(contenders) as K[];
-  const times = Object.fromEntries(names.map((k) => [k, [] as number[]])) as Record<K, number[]>;
-  for (let round = 0; round < runs + 2; round++) {
-    for (const k of names) {
-      const t0 = performance.now();
-      contenders[k]();
-      if (round >= 2) times[k].push((performance.now() - t0) / 1000);
-    }
-  }
-  const median = (xs: number[]): number => [...xs].sort((a, b) => a - b)[Math.floor(xs.length / 2)];
-  return Object.fromEntries(names.map((k) => [k, median(times[k])])) as Record<K, number>;
 }
 
 /** Largest coordinate difference of two closed polygons, at the cyclic shift that matches their first points. */
@@ -90,12 +75,12 @@ for (const c of CASES) {
   mask.refineInWorkspace(coords, 2, LEVELS, true);
   const inPlace = cyclicDiff(new Float64Array(wasm.memory.buffer, mask.workspacePtr(), outPoints * 2), thing);
   const diffs = [inPlace, cyclicDiff(ts.refine(coords, 2, LEVELS, true), thing), cyclicDiff(out, thing)];
-  const t = timeTogether({
+  const t = await timeTogether({
     wasm: () => mask.refineInWorkspace(coords, 2, LEVELS, true),
     ts: () => ts.refine(coords, 2, LEVELS, true),
     thing: () => subdivide(pts, kernels, true),
   });
-  const [w, s, g] = [t.wasm, t.ts, t.thing].map((x) => outPoints / x);
+  const [w, s, g] = [t.wasm, t.ts, t.thing].map((x) => outPoints / median(x));
   const diff = Math.max(...diffs);
   const cells = [c.label, fmt(outPoints), fmt(w), fmt(s), fmt(g), `${(w / g).toFixed(1)}x`, diff.toExponential(1)];
   console.log(`| ${cells.join(' | ')} |`);
