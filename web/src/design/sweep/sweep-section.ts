@@ -57,7 +57,8 @@ export class SweepSection {
   private points: SweepPoint[] = [];
   private boundaries: SweepBoundary[] = [];
   private current: number | null = null;
-  private drawQueued = false;
+  /** The animation frame a draw is queued for, or 0. */
+  private drawFrame = 0;
   private mask: AppState['userMask'] | undefined = undefined;
 
   constructor(
@@ -169,14 +170,18 @@ export class SweepSection {
     this.run.disabled = false;
     this.cancel.disabled = true;
     this.status.textContent = message;
-    this.queueDraw();
+    // Drawn now, not in a frame: whoever sees the state say "done" sees the final plot and
+    // boundaries with it (a frame later, a reader of the finished sweep found them missing).
+    if (this.drawFrame !== 0) cancelAnimationFrame(this.drawFrame);
+    this.drawFrame = 0;
+    this.draw();
   }
 
+  /** Draws in the next frame: points come faster than frames, and a frame draws them all. */
   private queueDraw(): void {
-    if (this.drawQueued || !this.data) return;
-    this.drawQueued = true;
-    requestAnimationFrame(() => {
-      this.drawQueued = false;
+    if (this.drawFrame !== 0 || !this.data) return;
+    this.drawFrame = requestAnimationFrame(() => {
+      this.drawFrame = 0;
       this.draw();
     });
   }
