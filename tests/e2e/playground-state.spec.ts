@@ -76,6 +76,28 @@ test('an even arity with 3 points is explained in place and nothing changes', as
   await urlHas(page, 'a', '4');
 });
 
+test('a scheme field typed into the moment it is on the page keeps the other field of the link', async ({ page }) => {
+  // Typed in the task that puts the side panel on the page, before the start has gone on: the
+  // earliest a user (or an extension) can reach the field.
+  await page.addInitScript(() => {
+    const typeEarly = new MutationObserver(() => {
+      const arity = document.querySelector<HTMLInputElement>('[data-testid=scheme-arity]');
+      if (!arity) return;
+      typeEarly.disconnect();
+      arity.value = '7';
+      arity.dispatchEvent(new Event('input', { bubbles: true }));
+    });
+    typeEarly.observe(document, { childList: true, subtree: true });
+  });
+  const errors = await open(page, `pts=5&a=3&lv=1&${SQUARE}`);
+  await expect(page.getByTestId('scheme-arity')).toHaveValue('7');
+  await expect(page.getByTestId('scheme-points')).toHaveValue('5');
+  await expect(page.getByTestId('readout-name')).toHaveText('7-ary 5-point');
+  await urlHas(page, 'a', '7');
+  await urlHas(page, 'pts', '5');
+  expect(errors).toEqual([]);
+});
+
 test('levels over the point budget are refused with a notice; the picture stays', async ({ page }) => {
   await open(page, `pts=3&a=3&lv=3&${SQUARE}`);
   await page.getByTestId('scheme-levels').fill('14');

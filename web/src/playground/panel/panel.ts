@@ -37,6 +37,15 @@ export class Panel {
     this.el = h('div', { id: 'controls', class: 'controls' }, this.scheme.el, ...plane.map((sec) => sec.el));
   }
 
+  /**
+   * The scheme's controls show `s`, without asking the core: called as soon as the panel is on the
+   * page, because their handler sends both fields together, and a field typed into before it showed
+   * the link's value sent its placeholder with it (the first points option, N = 2).
+   */
+  showScheme(s: AppState): void {
+    this.scheme.update(s, null);
+  }
+
   update(s: AppState): void {
     // Sections hidden outside the 2D view drop their notices: a hidden `notice` would duplicate the shown view's.
     if (s.view !== '2d') {
