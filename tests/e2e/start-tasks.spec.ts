@@ -198,13 +198,13 @@ test("a link's first picture goes to the worker from 20,000 points; a later edit
   page,
 }) => {
   test.setTimeout(120_000);
-  // The 2,000-point polygon at level 3 (54,000 points, under the 200,000 from which an edit goes
-  // to the worker): pasted into an open page, it is refined on the page.
+  // A 1,500-point polygon at level 3 (40,500 points: from 20,000 a first picture goes to the
+  // worker, from 50,000 an edit): pasted into an open page, it is refined on the page.
   await page.goto('./?view=2d&pts=3&a=3&lv=3&p=0,0;1,0;1,1');
-  await page.getByTestId('import-text').fill(bigPolygon());
+  await page.getByTestId('import-text').fill(bigPolygon(1500));
   await page.getByTestId('import-apply').click();
   const curve = page.getByTestId('refined-curve');
-  await expect(curve).toHaveAttribute('data-point-count', '54000', { timeout: 30_000 });
+  await expect(curve).toHaveAttribute('data-point-count', '40500', { timeout: 30_000 });
   await expect.poll(() => page.url()).toContain('#z=');
   await page.waitForTimeout(400); // the throttled URL writer's last write
   const url = page.url();
@@ -213,7 +213,7 @@ test("a link's first picture goes to the worker from 20,000 points; a later edit
   // Opened as a link, the same picture is the view's first: the worker makes it.
   await page.goto('about:blank');
   await page.goto(url);
-  await expect(curve).toHaveAttribute('data-point-count', '54000', { timeout: 30_000 });
+  await expect(curve).toHaveAttribute('data-point-count', '40500', { timeout: 30_000 });
   await expect(curve).not.toHaveAttribute('data-pictures', '0', { timeout: 30_000 });
   await expect(curve).toHaveAttribute('data-refining', 'false', { timeout: 30_000 });
   expect(await curve.getAttribute('data-worker-jobs')).toBe('1');

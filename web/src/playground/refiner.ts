@@ -35,8 +35,15 @@ export interface ShapeLevels {
   readonly pending?: boolean;
 }
 
-/** Output points of one polygon at or above which it is refined in the worker, not on the main thread. */
-export const WORKER_THRESHOLD = 200_000;
+/**
+ * Output points at or above which an edit is refined in the worker, not on the main thread: the
+ * worker sends each level reduced to the screen, and stroking the whole level costs more than the
+ * round trip from here on. Dragging a point of a 100,000-point curve (`BENCH_ONLY=100k npm run
+ * bench:ui`, three runs each in turns, 2 vCPUs without a GPU): refined on the page and stroked
+ * whole (the former threshold was 200,000), 53-54 curves/s with p95 frames of 33.3 ms; through the
+ * worker, 59 points drawn, 60 curves/s and p95 frames of 16.7-16.8 ms.
+ */
+export const WORKER_THRESHOLD = 50_000;
 /**
  * The same for the view's first picture, which no drag waits for: while a link opens, the core's
  * code on the page is still cold, and a 2,000-point polygon at level 3 (54,000 points) refined
