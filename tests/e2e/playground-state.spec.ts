@@ -1,5 +1,5 @@
 // The 2D playground: presets, scheme controls, URL state, import, and hostile input.
-import { expect, test } from '@playwright/test';
+import { expect, type Page, test } from '@playwright/test';
 import { clickWorld, controlPoints, open, SQUARE, urlHas } from './playground.helpers';
 
 test('the Fig. 4 presets: 12, 4 and 4 closed points at levels 1, 2 and 4', async ({ page }) => {
@@ -76,25 +76,46 @@ test('an even arity with 3 points is explained in place and nothing changes', as
   await urlHas(page, 'a', '4');
 });
 
+/**
+ * Types `value` into the field `testid` in the task that puts it on the page, before the start has
+ * gone on: the earliest a user (or an extension) can reach it.
+ */
+async function typeOnArrival(page: Page, testid: string, value: string): Promise<void> {
+  await page.addInitScript(
+    ([id, text]) => {
+      const typeEarly = new MutationObserver(() => {
+        const field = document.querySelector<HTMLInputElement>(`[data-testid=${id}]`);
+        if (!field) return;
+        typeEarly.disconnect();
+        field.value = text;
+        field.dispatchEvent(new Event('input', { bubbles: true }));
+      });
+      typeEarly.observe(document, { childList: true, subtree: true });
+    },
+    [testid, value],
+  );
+}
+
 test('a scheme field typed into the moment it is on the page keeps the other field of the link', async ({ page }) => {
-  // Typed in the task that puts the side panel on the page, before the start has gone on: the
-  // earliest a user (or an extension) can reach the field.
-  await page.addInitScript(() => {
-    const typeEarly = new MutationObserver(() => {
-      const arity = document.querySelector<HTMLInputElement>('[data-testid=scheme-arity]');
-      if (!arity) return;
-      typeEarly.disconnect();
-      arity.value = '7';
-      arity.dispatchEvent(new Event('input', { bubbles: true }));
-    });
-    typeEarly.observe(document, { childList: true, subtree: true });
-  });
+  await typeOnArrival(page, 'scheme-arity', '7');
   const errors = await open(page, `pts=5&a=3&lv=1&${SQUARE}`);
   await expect(page.getByTestId('scheme-arity')).toHaveValue('7');
   await expect(page.getByTestId('scheme-points')).toHaveValue('5');
   await expect(page.getByTestId('readout-name')).toHaveText('7-ary 5-point');
   await urlHas(page, 'a', '7');
   await urlHas(page, 'pts', '5');
+  expect(errors).toEqual([]);
+});
+
+test('a comparison field typed into the moment it is on the page keeps the comparison of the link', async ({
+  page,
+}) => {
+  await typeOnArrival(page, 'compare-arity', '7');
+  const errors = await open(page, `pts=3&a=3&lv=1&cmp=5,3&${SQUARE}`);
+  await expect(page.getByTestId('compare-kind')).toHaveValue('scheme');
+  await expect(page.getByTestId('compare-points')).toHaveValue('5');
+  await expect(page.getByTestId('compare-arity')).toHaveValue('7');
+  await urlHas(page, 'cmp', '5,7');
   expect(errors).toEqual([]);
 });
 

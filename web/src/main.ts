@@ -125,7 +125,7 @@ async function main(): Promise<void> {
   const mountDesign = loadDesignPanel(design, store, actions);
   const panel = new Panel(actions);
   const exportPanel = new ExportPanel(() => store.get());
-  panel.showScheme(store.get());
+  panel.showControls(store.get());
   side.append(panel.el, exportPanel.el, analysis, design);
   mountAnalysisPanel(analysis, store, actions);
 

@@ -85,8 +85,9 @@ export class SweepSection {
     if (s.userMask !== this.mask) {
       // Another mask: the plot of the old one would mislead.
       this.mask = s.userMask;
-      if (this.client?.running) this.stop('Stopped: the mask changed.');
+      // Dropped before the stop, which would draw the old mask's plot only to be thrown away.
       this.data = null;
+      if (this.client?.running) this.stop('Stopped: the mask changed.');
       this.plotBox.replaceChildren();
       this.list.replaceChildren();
     }

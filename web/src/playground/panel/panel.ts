@@ -38,12 +38,14 @@ export class Panel {
   }
 
   /**
-   * The scheme's controls show `s`, without asking the core: called as soon as the panel is on the
-   * page, because their handler sends both fields together, and a field typed into before it showed
-   * the link's value sent its placeholder with it (the first points option, N = 2).
+   * Every control shows `s`, without asking the core (the scheme's name and the readouts wait for
+   * `update`): called as soon as the panel is on the page. A handler sends what its fields show, so
+   * a field used before it showed the link sent a placeholder with it (the scheme's points option
+   * N = 2, the comparison's "nothing"), and a locked control was live until then.
    */
-  showScheme(s: AppState): void {
+  showControls(s: AppState): void {
     this.scheme.update(s, null);
+    for (const sec of [this.presets, this.layers, this.compare, this.fig3, this.importer]) sec.update(s);
   }
 
   update(s: AppState): void {
