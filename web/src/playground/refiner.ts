@@ -39,9 +39,9 @@ export interface ShapeLevels {
  * Output points at or above which an edit is refined in the worker, not on the main thread: the
  * worker sends each level reduced to the screen, and stroking the whole level costs more than the
  * round trip from here on. Dragging a point of a 100,000-point curve (`BENCH_ONLY=100k npm run
- * bench:ui`, three runs each in turns, 2 vCPUs without a GPU): refined on the page and stroked
- * whole (the former threshold was 200,000), 53-54 curves/s with p95 frames of 33.3 ms; through the
- * worker, 59 points drawn, 60 curves/s and p95 frames of 16.7-16.8 ms.
+ * bench:ui`, three runs of each build in turns, 2 vCPUs without a GPU): refined on the page and
+ * stroked whole (the former threshold was 200,000), 53-54 curves/s with p95 frames of 33.3 ms;
+ * through the worker, its level reduced to 58-59 points, 60 curves/s and p95 frames of 16.7-16.8.
  */
 export const WORKER_THRESHOLD = 50_000;
 /**
