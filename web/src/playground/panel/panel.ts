@@ -23,6 +23,8 @@ export class Panel {
   private readonly fig3: Fig3Section;
   private readonly readouts = new ReadoutsSection();
   private readonly importer: ImportSection;
+  /** The 2D sections with controls, each shown from the state alone (no call to the core). */
+  private readonly controls: readonly { update(s: AppState): void }[];
 
   constructor(actions: PlaneActions) {
     this.scheme = new SchemeSection(actions);
@@ -31,6 +33,7 @@ export class Panel {
     this.compare = new CompareSection(actions);
     this.fig3 = new Fig3Section(actions);
     this.importer = new ImportSection(actions);
+    this.controls = [this.presets, this.layers, this.compare, this.fig3, this.importer];
     const plane = [this.presets, this.layers, this.compare, this.fig3, this.readouts, this.importer];
     // Everything but the scheme belongs to the 2D playground; other views hide it (body[data-view]).
     for (const sec of plane) sec.el.classList.add('only-2d');
@@ -45,7 +48,7 @@ export class Panel {
    */
   showControls(s: AppState): void {
     this.scheme.update(s, null);
-    for (const sec of [this.presets, this.layers, this.compare, this.fig3, this.importer]) sec.update(s);
+    for (const sec of this.controls) sec.update(s);
   }
 
   update(s: AppState): void {
@@ -62,11 +65,7 @@ export class Panel {
       info = null;
     }
     this.scheme.update(s, info);
-    this.presets.update(s);
-    this.layers.update(s);
-    this.compare.update(s);
-    this.fig3.update(s);
+    for (const sec of this.controls) sec.update(s);
     this.readouts.update(s, info);
-    this.importer.update(s);
   }
 }
