@@ -165,6 +165,64 @@ test.describe('3D view: space curves', () => {
     expect((await camera(page)).yaw).toBe(0); // grabbing a point does not turn the camera
   });
 
+  test('during a drag the point table follows a few times a second, and shows the end exactly', async ({ page }) => {
+    await open(page, 'curve=viviani&yaw=0&pitch=0');
+    const canvas = page.getByTestId('space-view').locator('canvas').first();
+    await canvas.scrollIntoViewIfNeeded();
+    await expect(page.getByLabel('point 2 x')).not.toHaveValue('');
+    const box = (await canvas.boundingBox())!;
+    const projector = makeProjector(
+      { yaw: 0, pitch: 0, zoom: 1, projection: 'ortho' },
+      { width: box.width, height: box.height, center: [0, 0, 0], radius: 1 },
+    );
+    const at = projector.project(viviani(Math.PI / 2, 1));
+    // A move every frame for a second, in the page (Playwright's own moves are too slow to be
+    // every frame), reading the field after each one.
+    const seen = await canvas.evaluate(
+      (el, { x, y, ms }) =>
+        new Promise<{ moves: number; values: string[] }>((resolve) => {
+          const field = document.querySelector('[aria-label="point 2 x"]') as HTMLInputElement;
+          const box = el.getBoundingClientRect();
+          const fire = (type: string, dx: number) =>
+            el.dispatchEvent(
+              new PointerEvent(type, {
+                clientX: box.left + x + dx,
+                clientY: box.top + y,
+                bubbles: true,
+                pointerId: 5,
+                pointerType: 'mouse',
+                button: 0,
+              }),
+            );
+          fire('pointerdown', 0);
+          const values = [field.value];
+          const start = performance.now();
+          let moves = 0;
+          const tick = (t: number) => {
+            if (field.value !== values[values.length - 1]) values.push(field.value);
+            if (t - start >= ms) {
+              fire('pointerup', moves);
+              resolve({ moves, values });
+              return;
+            }
+            moves++;
+            fire('pointermove', moves);
+            requestAnimationFrame(tick);
+          };
+          requestAnimationFrame(tick);
+        }),
+      { x: at.x, y: at.y, ms: 1000 },
+    );
+    expect(seen.moves).toBeGreaterThan(20);
+    // At most one write each LIVE_WRITE_MS (250 ms): about 5 in a second, not one a move...
+    expect(seen.values.length - 1).toBeLessThanOrEqual(6);
+    expect(seen.values.length - 1).toBeGreaterThanOrEqual(2); // ...but it does follow
+    // ...and the pointer's release writes where the point ended, which the URL holds too.
+    const x = Number(await page.getByLabel('point 2 x').inputValue());
+    expect(x).toBeCloseTo(seen.moves / projector.scale, 2);
+    await expect.poll(() => Math.abs(Number(param(page, 'cp')?.split(';')[2]?.split(',')[0]) - x)).toBeLessThan(1e-5);
+  });
+
   test('control points edit numerically; a bad number is explained, not applied', async ({ page }) => {
     const errors = watchErrors(page);
     await open(page, 'curve=viviani');

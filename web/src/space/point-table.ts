@@ -16,14 +16,23 @@ const AXIS_NAMES = ['x', 'y', 'z'] as const;
  */
 export const ROWS_PER_TASK = 64;
 
+/**
+ * The shortest time between two writes of the fields while a point is dragged. A new value in a
+ * text field makes the browser lay out and repaint the whole scrolling table, hundreds of fields:
+ * 7-8 ms of a 16.7 ms frame on the page's main thread when written every frame of a 3D drag
+ * (a Chromium trace), which then missed frames. Four writes a second keep the numbers moving.
+ */
+export const LIVE_WRITE_MS = 250;
+
 export interface PointTable {
   readonly element: HTMLTableElement;
   /**
    * Shows `coords`; rows are rebuilt only when the count changes, so focus survives edits. The
    * first ROWS_PER_TASK rows come at once (in the next task for an empty table), the others in
-   * later tasks (with the latest values).
+   * later tasks (with the latest values). `live`: called on every frame of a drag, so the values
+   * are written at most every LIVE_WRITE_MS (the latest ones; a call without it writes at once).
    */
-  update(coords: ArrayLike<number>): void;
+  update(coords: ArrayLike<number>, live?: boolean): void;
 }
 
 export function createPointTable(onEdit: PointEdit): PointTable {
@@ -67,6 +76,8 @@ export function createPointTable(onEdit: PointEdit): PointTable {
     }
   }
 
+  const liveFill = new Throttle(() => fill(0), LIVE_WRITE_MS);
+
   /** Adds the next batch of missing rows, and schedules the one after. */
   function grow(): void {
     timer = 0;
@@ -79,10 +90,12 @@ export function createPointTable(onEdit: PointEdit): PointTable {
 
   return {
     element,
-    update(coords) {
+    update(coords, live = false) {
       const countChanged = coords.length !== latest.length;
       const first = latest.length === 0;
       latest = Array.from(coords);
+      if (!countChanged && live) return liveFill.ask();
+      liveFill.cancel();
       if (!countChanged) fill(0);
       else if (first) {
         // An empty table's first rows come in a task of their own too: made in the view's first
@@ -98,4 +111,34 @@ export function createPointTable(onEdit: PointEdit): PointTable {
       }
     },
   };
+}
+
+/** Runs a job at most once every `ms` milliseconds: asked sooner, it runs once when the time comes. */
+class Throttle {
+  private last = Number.NEGATIVE_INFINITY;
+  private timer = 0;
+
+  constructor(
+    private readonly job: () => void,
+    private readonly ms: number,
+  ) {}
+
+  ask(): void {
+    if (this.timer !== 0) return; // the run already waiting does it (the job reads the latest data)
+    const wait = this.last + this.ms - performance.now();
+    if (wait <= 0) this.run();
+    else this.timer = window.setTimeout(() => this.run(), wait);
+  }
+
+  /** Forgets a waiting run (the caller does the job itself). */
+  cancel(): void {
+    window.clearTimeout(this.timer);
+    this.timer = 0;
+  }
+
+  private run(): void {
+    this.timer = 0;
+    this.last = performance.now();
+    this.job();
+  }
 }

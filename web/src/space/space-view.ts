@@ -148,6 +148,7 @@ class SpaceView implements SpaceViewHandle {
     if (on) this.draggingPoint = true;
     else if (this.draggingPoint) {
       this.draggingPoint = false;
+      this.pointTable.update(this.currentGeometry().control);
       // The run waiting out the drag's pause starts now.
       this.accuracy.stop();
       this.refreshAccuracy();
@@ -209,7 +210,8 @@ class SpaceView implements SpaceViewHandle {
     const scheme = g.schemeError === null ? `${g.schemeName} scheme, closed, ${state.samples} control points` : '';
     setText(this.layout.schemeLine, scheme);
     this.refreshAccuracy();
-    this.pointTable.update(g.control);
+    // Written as it moves only a few times a second during a drag (point-table.ts), then at its end.
+    this.pointTable.update(g.control, this.draggingPoint);
     this.scheduleDraw();
   }
 
