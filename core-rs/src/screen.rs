@@ -38,6 +38,14 @@ pub trait ScreenMap {
     fn layer_reach(&self, _point: &[f64]) -> f64 {
         f64::INFINITY
     }
+
+    /// For a linear map of three coordinates to two, a unit vector `n` of its kernel: `map(p + s n)`
+    /// lands on the pixel of `map(p)` for every `s` (the layer aside). The orthographic camera's
+    /// view direction. It lets [`reduce`](crate::reduce) pass over points that move mostly in
+    /// depth, which a ball around the last kept point would not (a ball is no wider in depth).
+    fn view_axis(&self) -> Option<[f64; 3]> {
+        None
+    }
 }
 
 /// The operator norm of the 2 x `n` matrix with rows `r` and `s`, a little above it: the square
@@ -158,6 +166,15 @@ impl ScreenMap for Camera {
     fn lipschitz(&self) -> Option<f64> {
         let m = &self.rotation;
         self.eye.is_none().then(|| operator_norm(&m[0..3], &m[3..6]) * self.scale.abs())
+    }
+
+    /// Orthographic only: `(r0 x r1) / |r0 x r1|` for the rotation's rows `r0` (`u`) and `r1` (`v`),
+    /// orthogonal to both, so that the screen position `s (r0 . p, -r1 . p)` does not move along it.
+    fn view_axis(&self) -> Option<[f64; 3]> {
+        let m = &self.rotation;
+        let n = [m[1] * m[5] - m[2] * m[4], m[2] * m[3] - m[0] * m[5], m[0] * m[4] - m[1] * m[3]];
+        let length = n.iter().map(|c| c * c).sum::<f64>().sqrt();
+        (self.eye.is_none() && length.is_normal()).then(|| n.map(|c| c / length))
     }
 
     /// The distance from the point's depth `w` to the nearest slice boundary

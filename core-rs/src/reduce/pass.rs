@@ -13,7 +13,8 @@ fn skip_near<const D: usize>(coords: &[f64], from: usize, end: &[f64; D], radius
             let t = p[k] - end[k];
             d2 += t * t;
         }
-        d2 > radius2
+        // A point with a NaN coordinate is far: the exact path keeps it with its neighbours.
+        d2 > radius2 || d2.is_nan()
     };
     let n = coords.len() / D;
     let mut i = from;
@@ -25,6 +26,26 @@ fn skip_near<const D: usize>(coords: &[f64], from: usize, end: &[f64; D], radius
         i += 4;
     }
     while i < n && !far(&coords[i * D..(i + 1) * D]) {
+        i += 1;
+    }
+    i
+}
+
+/// The first point from `from` on (points of three coordinates) that is not in the tube around
+/// `end`: the points `end + t n + q` with `n` the unit vector `axis`, `q` orthogonal to it,
+/// `|t| <= reach` and `|q| <= sqrt(radius2)`; or the count of points.
+fn skip_along(coords: &[f64], from: usize, end: &[f64; 3], axis: &[f64; 3], radius2: f64, reach: f64) -> usize {
+    let n = coords.len() / 3;
+    let mut i = from;
+    while i < n {
+        let p = &coords[3 * i..3 * i + 3];
+        let d = [p[0] - end[0], p[1] - end[1], p[2] - end[2]];
+        let t = d[0] * axis[0] + d[1] * axis[1] + d[2] * axis[2];
+        let q = [d[0] - t * axis[0], d[1] - t * axis[1], d[2] - t * axis[2]];
+        // Negated, so that NaN leaves the tube.
+        if !(t.abs() <= reach && q[0] * q[0] + q[1] * q[1] + q[2] * q[2] <= radius2) {
+            break;
+        }
         i += 1;
     }
     i
@@ -47,6 +68,10 @@ pub(super) const MAX_MAP_DIM: usize = 4;
 
 /// A margin against rounding for bounds that are exact in real arithmetic.
 const SAFETY: f64 = 1.0 - 1e-9;
+
+/// The tube's half-length at most this many times its radius: the rounding of its test and of
+/// the map's `J n` (about `1e-16` of the map) then stays within a hundredth of `SAFETY`'s margin.
+const TUBE_ASPECT: f64 = 1e4;
 
 /// The state of one reduction pass.
 pub(super) struct Pass<'a, M: ScreenMap> {
@@ -78,6 +103,12 @@ pub(super) struct Pass<'a, M: ScreenMap> {
     /// is near it, on screen and in its layer (negative: none).
     end_world: [f64; MAX_MAP_DIM],
     world_radius2: f64,
+    /// `M::view_axis()` of a linear map (three coordinates), and the tube along it around the last
+    /// sub-sample within which every point is near it, on screen and in its layer: its squared
+    /// radius and its half-length (negative: none).
+    axis: Option<[f64; 3]>,
+    tube_radius2: f64,
+    tube_reach: f64,
     /// Whether the cone has a constraint yet; its clockwise and counter-clockwise edges (in the
     /// mathematical orientation).
     narrowed: bool,
@@ -93,11 +124,12 @@ impl<'a, M: ScreenMap> Pass<'a, M> {
     pub(super) fn new(coords: &'a [f64], map: &'a M, screen: &Screen, out: &'a mut Reduced) -> Pass<'a, M> {
         let sub = screen.tolerance / 4.0;
         let sleeve = screen.tolerance - sub;
+        let lipschitz = map.lipschitz().filter(|l| l.is_finite() && *l > 0.0);
         Pass {
             coords,
             map,
             out,
-            lipschitz: map.lipschitz().filter(|l| l.is_finite() && *l > 0.0),
+            lipschitz,
             sub,
             sub2: sub * sub,
             sleeve,
@@ -113,6 +145,9 @@ impl<'a, M: ScreenMap> Pass<'a, M> {
             end_at: ORIGIN,
             end_world: [0.0; MAX_MAP_DIM],
             world_radius2: -1.0,
+            axis: if M::DIM == 3 { lipschitz.and(map.view_axis()) } else { None },
+            tube_radius2: 0.0,
+            tube_reach: -1.0,
             narrowed: false,
             cw: (0.0, 0.0),
             ccw: (0.0, 0.0),
@@ -136,6 +171,13 @@ impl<'a, M: ScreenMap> Pass<'a, M> {
             if self.run_bits == 0 && self.world_radius2 >= 0.0 {
                 let end: &[f64; D] = self.end_world[..D].try_into().expect("D <= MAX_MAP_DIM");
                 i = skip_near::<D>(coords, i, end, self.world_radius2);
+                // ... or in the tube along the view direction, for points moving in depth ...
+                if let (Some(axis), 3) = (self.axis, D) {
+                    if self.tube_reach > 0.0 && i < n {
+                        let end: &[f64; 3] = self.end_world[..3].try_into().expect("D = 3");
+                        i = skip_along(coords, i, end, &axis, self.tube_radius2, self.tube_reach);
+                    }
+                }
                 if i == n {
                     break;
                 }
@@ -207,6 +249,7 @@ impl<'a, M: ScreenMap> Pass<'a, M> {
         self.end = i;
         self.end_at = p;
         self.world_radius2 = -1.0;
+        self.tube_reach = -1.0;
         let Some(lipschitz) = self.lipschitz else { return };
         if !self.on_screen(p) {
             return;
@@ -216,10 +259,22 @@ impl<'a, M: ScreenMap> Pass<'a, M> {
         // of the grown viewport, it is on screen.
         let inside = (p.x - self.lo).min(self.right - p.x).min(p.y - self.lo).min(self.bottom - p.y);
         let world = self.point(i);
-        let radius = (self.sub.min(inside) / lipschitz).min(self.map.layer_reach(world)) * SAFETY;
+        let screen_radius = self.sub.min(inside) / lipschitz;
+        let layer_reach = self.map.layer_reach(world);
+        let radius = screen_radius.min(layer_reach) * SAFETY;
         if radius > 0.0 {
             self.end_world[..M::DIM].copy_from_slice(world);
             self.world_radius2 = radius * radius;
+            // A point `t n + q` from the end (`q` orthogonal to `n`) moves `J q` on screen, at most
+            // `L |q|`, since `J n = 0`; and it is at most `|t| + |q|` from the end in the world.
+            // So `|q| <= r / L` and `|t| <= layer reach - r / L` keep it near, on screen and in
+            // its layer.
+            let tube = screen_radius * SAFETY;
+            let reach = (layer_reach - tube).min(TUBE_ASPECT * tube) * SAFETY;
+            if self.axis.is_some() && reach > 0.0 {
+                self.tube_radius2 = tube * tube;
+                self.tube_reach = reach;
+            }
         }
     }
 

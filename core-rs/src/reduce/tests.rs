@@ -353,3 +353,76 @@ fn off_screen_runs_keep_their_ends() {
     reduce(&coords[..4], &Affine([1.0, 0.0, 0.0, 1.0, 0.0, 0.0]), &screen, &mut out).unwrap();
     assert!(out.outside_bounds(2).is_none());
 }
+
+proptest! {
+    #![proptest_config(ProptestConfig::with_cases(64))]
+
+    /// The tube along the view direction (orthographic cameras) keeps exactly the points that the
+    /// exact path keeps, for curves that run mostly in depth (which the tube passes over), seen
+    /// through turned and also skewed rotations, with many slices and near the viewport's edges.
+    #[test]
+    fn the_tube_along_the_view_changes_nothing(
+        n in 2usize..3000,
+        depth_step in 0.00001f64..0.002,
+        wobble in 0.0f64..0.002,
+        seed in prop::collection::vec(-1.0f64..1.0, 1..64),
+        yaw in -3.2f64..3.2,
+        pitch in -1.5f64..1.5,
+        skew in prop::collection::vec(-0.5f64..0.5, 9),
+        skewed in any::<bool>(),
+        at in prop::collection::vec(-1.2f64..1.2, 2),
+        layers in 1u32..40,
+        tolerance in prop::sample::select(vec![0.1, 0.5, 2.0]),
+    ) {
+        let (cy, sy, cp, sp) = (yaw.cos(), yaw.sin(), pitch.cos(), pitch.sin());
+        // tilt(pitch) * front * spin(-yaw), as the 3D view makes it; perhaps skewed.
+        let mut rotation = [cy, sy, 0.0, -sp * -sy, -sp * cy, cp, cp * -sy, cp * cy, sp];
+        if skewed {
+            for (r, s) in rotation.iter_mut().zip(&skew) {
+                *r += s;
+            }
+        }
+        let camera = Camera::new(rotation, [0.0; 3], 1.0, 80.0, [100.0, 75.0], None, layers).unwrap();
+        let Some(axis) = camera.view_axis() else { return Ok(()) };
+        // From a point seen at `at` (within the viewport or a little beyond), along the view
+        // direction with a wobble across it.
+        let start = [at[0] * 1.2, at[1], -0.5];
+        let space: Vec<f64> = (0..n)
+            .flat_map(|i| {
+                let t = i as f64 * depth_step;
+                let w = wobble * seed[i % seed.len()];
+                let v = wobble * seed[(7 * i + 3) % seed.len()];
+                (0..3).map(move |k| start[k] + t * axis[k] + w * rotation[k] + v * rotation[3 + k])
+            })
+            .collect();
+        let screen = Screen { width: 200.0, height: 150.0, margin: 2.0, tolerance, length_error: f64::INFINITY };
+        let (mut fast, mut exact) = (Reduced::new(), Reduced::new());
+        reduce(&space, &camera, &screen, &mut fast).unwrap();
+        reduce(&space, &Plain(camera), &screen, &mut exact).unwrap();
+        prop_assert_eq!(fast.indices(), exact.indices());
+    }
+}
+
+#[test]
+fn a_point_not_finite_in_a_dense_stretch_is_kept_with_its_neighbours() {
+    // Points a hundredth of a pixel apart, the world-space shortcuts' case, with one NaN.
+    let mut flat: Vec<f64> = (0..400).flat_map(|i| [f64::from(i) * 1e-4, 0.5]).collect();
+    flat[2 * 200] = f64::NAN;
+    let map = Affine::flip_y(100.0, 10.0, 90.0);
+    let screen = Screen::new(100.0, 100.0);
+    let (mut fast, mut exact) = (Reduced::new(), Reduced::new());
+    reduce(&flat, &map, &screen, &mut fast).unwrap();
+    reduce(&flat, &Plain(map), &screen, &mut exact).unwrap();
+    assert_eq!(fast.indices(), exact.indices());
+    assert!(fast.indices().windows(3).any(|w| w == [199, 200, 201]), "{:?}", fast.indices());
+    // The same in 3D, with the tube along the view.
+    let space: Vec<f64> = (0..400).flat_map(|i| [0.2, f64::from(i) * 1e-5, 0.1]).collect();
+    let mut space = space;
+    space[3 * 200 + 1] = f64::NAN;
+    let front = [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -1.0, 0.0];
+    let camera = Camera::new(front, [0.0; 3], 1.0, 100.0, [50.0, 50.0], None, 20).unwrap();
+    reduce(&space, &camera, &screen, &mut fast).unwrap();
+    reduce(&space, &Plain(camera), &screen, &mut exact).unwrap();
+    assert_eq!(fast.indices(), exact.indices());
+    assert!(fast.indices().windows(3).any(|w| w == [199, 200, 201]), "{:?}", fast.indices());
+}
