@@ -64,7 +64,7 @@ pub use report::{
     ParameterReport, PresetReport, SnappedReport, SweepReport, SweepRowReport, SymbolReport,
 };
 pub use scheme::{Scheme, MAX_ARITY};
-pub use screen::{Affine, Camera, ScreenMap, ScreenPoint};
+pub use screen::{Affine, Camera, Neighbourhood, ScreenMap, ScreenPoint};
 /// The order of the sum rules of a mask, the largest `k` with `B(z)^k | P(z)`: re-exported for
 /// callers that need only this number (it is also [`Structure::sum_rules`]).
 pub use symbol::sum_rule_order;

@@ -19,6 +19,21 @@ pub struct ScreenPoint {
     pub layer: u32,
 }
 
+/// A neighbourhood of a point `e` (three coordinates) as linear forms: the points `p` with
+/// `(a . d)^2 + (b . d)^2 <= radius2` and `|depth . d| <= reach`, for `d = p - e` and `[a, b]` =
+/// `across`. What [`ScreenMap::neighbourhood`] gives.
+#[derive(Clone, Copy, Debug, PartialEq)]
+pub struct Neighbourhood {
+    /// The rows `a` and `b`, across the line of sight.
+    pub across: [[f64; 3]; 2],
+    /// The bound on `(a . d)^2 + (b . d)^2`.
+    pub radius2: f64,
+    /// The row along the line of sight.
+    pub depth: [f64; 3],
+    /// The bound on `|depth . d|`.
+    pub reach: f64,
+}
+
 /// A map from points of `DIM` coordinates to the screen.
 pub trait ScreenMap {
     /// Coordinates per point.
@@ -39,11 +54,11 @@ pub trait ScreenMap {
         f64::INFINITY
     }
 
-    /// For a linear map of three coordinates to two, a unit vector `n` of its kernel: `map(p + s n)`
-    /// lands on the pixel of `map(p)` for every `s` (the layer aside). The orthographic camera's
-    /// view direction. It lets [`reduce`](crate::reduce) pass over points that move mostly in
-    /// depth, which a ball around the last kept point would not (a ball is no wider in depth).
-    fn view_axis(&self) -> Option<[f64; 3]> {
+    /// For a map of three coordinates: a neighbourhood of `point` whose points all land within
+    /// `pixels` of it on screen, and in its layer (in real arithmetic), if the map can give one. It
+    /// lets [`reduce`](crate::reduce) pass over the points in it without mapping them; a camera's
+    /// is long in depth, where a ball of the Lipschitz bound's radius is no longer than wide.
+    fn neighbourhood(&self, _point: &[f64], _pixels: f64) -> Option<Neighbourhood> {
         None
     }
 }
@@ -168,30 +183,85 @@ impl ScreenMap for Camera {
         self.eye.is_none().then(|| operator_norm(&m[0..3], &m[3..6]) * self.scale.abs())
     }
 
-    /// Orthographic only: `(r0 x r1) / |r0 x r1|` for the rotation's rows `r0` (`u`) and `r1` (`v`),
-    /// orthogonal to both, so that the screen position `s (r0 . p, -r1 . p)` does not move along it.
-    fn view_axis(&self) -> Option<[f64; 3]> {
+    /// With `(u, v, w) = R (p - c)` and `d = p - e`, the offsets `du = r0 . d`, `dv = r1 . d` and
+    /// `dw = r2 . d` are linear in `d` (rows `r0`, `r1`, `r2` of `R`).
+    ///
+    /// - Orthographic: the pixel moves `|s| |(du, dv)|`, so `a = r0`, `b = r1` and
+    ///   `radius = pixels / |s|`.
+    /// - Perspective (`g = E - w`, `g0` that of `e`, at least `1e-6 E`):
+    ///   `E u / g - E u0 / g0 = (E / g) (du + (u0 / g0) dw)`, so `a = r0 + (u0 / g0) r2` and
+    ///   `b = r1 + (v0 / g0) r2`; with `|dw| <= reach <= g0 / 2`, `g >= g0 - reach`, which gives
+    ///   `radius = pixels (g0 - reach) / (|s| E)`.
+    ///
+    /// `reach` is at most the depth to the nearest slice boundary and `1e4` times the radius, and
+    /// the rotation must be far from singular (`|det R| >= |r0| |r1| |r2| / 2`): the rounding of
+    /// the forms then stays a tiny fraction of the radius. The view's rotations are orthonormal.
+    fn neighbourhood(&self, p: &[f64], pixels: f64) -> Option<Neighbourhood> {
         let m = &self.rotation;
-        let n = [m[1] * m[5] - m[2] * m[4], m[2] * m[3] - m[0] * m[5], m[0] * m[4] - m[1] * m[3]];
-        let length = n.iter().map(|c| c * c).sum::<f64>().sqrt();
-        (self.eye.is_none() && length.is_normal()).then(|| n.map(|c| c / length))
+        let (r0, r1, r2) = ([m[0], m[1], m[2]], [m[3], m[4], m[5]], [m[6], m[7], m[8]]);
+        let dot = |r: &[f64; 3], q: [f64; 3]| r[0] * q[0] + r[1] * q[1] + r[2] * q[2];
+        let norm = |r: &[f64; 3]| dot(r, *r).sqrt();
+        let det = m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6])
+            + m[2] * (m[3] * m[7] - m[4] * m[6]);
+        let conditioned = det.abs() >= 0.5 * norm(&r0) * norm(&r1) * norm(&r2); // false for NaN
+        if !(conditioned && pixels > 0.0 && pixels.is_finite()) {
+            return None;
+        }
+        let q = [p[0] - self.center[0], p[1] - self.center[1], p[2] - self.center[2]];
+        let (u, v, w) = (dot(&r0, q), dot(&r1, q), dot(&r2, q));
+        let slab = self.slab(w);
+        let scale = self.scale.abs();
+        let (across, radius, reach) = match self.eye {
+            None => {
+                let radius = pixels / scale;
+                ([r0, r1], radius, slab.min(1e4 * radius))
+            }
+            Some(eye) => {
+                let g0 = eye - w;
+                // Well in front of the eye, so that every point of it is drawn (the map's cut-off
+                // is `g > 1e-9`) and the divide is well conditioned.
+                if !(g0 >= 1e-6 * eye && g0 > 4e-9) {
+                    return None;
+                }
+                let reach = slab.min(g0 / 2.0);
+                let radius = pixels * (g0 - reach) / (scale * eye);
+                let (alpha, beta) = (u / g0, v / g0);
+                let a = [r0[0] + alpha * r2[0], r0[1] + alpha * r2[1], r0[2] + alpha * r2[2]];
+                let b = [r1[0] + beta * r2[0], r1[1] + beta * r2[1], r1[2] + beta * r2[2]];
+                ([a, b], radius, reach.min(1e4 * radius))
+            }
+        };
+        (radius > 0.0 && radius.is_finite() && reach > 0.0).then_some(Neighbourhood {
+            across,
+            radius2: radius * radius,
+            depth: r2,
+            reach,
+        })
     }
 
     /// The distance from the point's depth `w` to the nearest slice boundary
     /// `w = r (2 k / S - 1)`, `0 < k < S`, over the length of the depth row (which bounds how
     /// fast `w` changes), less a margin for the rounding of the slice computation.
     fn layer_reach(&self, p: &[f64]) -> f64 {
+        let m = &self.rotation;
+        let w = m[6] * (p[0] - self.center[0]) + m[7] * (p[1] - self.center[1]) + m[8] * (p[2] - self.center[2]);
+        let row = (m[6] * m[6] + m[7] * m[7] + m[8] * m[8]).sqrt();
+        (self.slab(w) / row).max(0.0)
+    }
+}
+
+impl Camera {
+    /// How far the depth `w` may move and stay in its slice: the distance to the nearest slice
+    /// boundary `w = r (2 k / S - 1)`, `0 < k < S`, less a margin for the rounding of the slice
+    /// computation (never negative; infinite for one slice).
+    fn slab(&self, w: f64) -> f64 {
         if self.layers == 1 {
             return f64::INFINITY;
         }
-        let m = &self.rotation;
-        let w = m[6] * (p[0] - self.center[0]) + m[7] * (p[1] - self.center[1]) + m[8] * (p[2] - self.center[2]);
         let slices = f64::from(self.layers);
         let position = (w / self.radius + 1.0) / 2.0 * slices;
         let k = position.round().clamp(1.0, slices - 1.0);
-        let gap = (position - k).abs() * 2.0 * self.radius / slices - 1e-9 * self.radius;
-        let row = (m[6] * m[6] + m[7] * m[7] + m[8] * m[8]).sqrt();
-        (gap / row).max(0.0)
+        ((position - k).abs() * 2.0 * self.radius / slices - 1e-9 * self.radius).max(0.0)
     }
 }
 

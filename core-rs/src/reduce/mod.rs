@@ -10,9 +10,10 @@
 //!    sub-sampled one and vice versa. Most points of a dense curve end here, after one squared
 //!    distance: for a linear map (Lipschitz constant `L`) in world coordinates, four points at a
 //!    time, within a radius `r / L` that implies near, on screen and in the same layer, without
-//!    being projected; for an orthographic camera then also within a tube along the view
-//!    direction (radius `r / L`, as long as the depth slice allows), where a curve running in
-//!    depth stays near on screen long after it left the ball; otherwise on screen.
+//!    being projected; then, for a camera (orthographic or perspective), within a neighbourhood
+//!    long along the line of sight (as long as the depth slice allows) given by three linear
+//!    forms ([`ScreenMap::neighbourhood`](crate::ScreenMap::neighbourhood)), where a curve running
+//!    in depth stays near on screen long after it left the ball; otherwise on screen.
 //! 2. **A sleeve of half-width `t - e`** around each kept segment (the cone method of Zhao and
 //!    Saalfeld's sleeve fitting): from the last kept point `A`, every sub-sample `q` farther than
 //!    `t - e` from `A` narrows the cone of directions in which a segment from `A` passes within

@@ -2,7 +2,7 @@
 //! radial sub-sampling, the sleeve of each kept segment, and runs beyond the viewport.
 
 use super::{Reduced, Screen};
-use crate::screen::{ScreenMap, ScreenPoint};
+use crate::screen::{Neighbourhood, ScreenMap, ScreenPoint};
 
 /// The first point from `from` on that is farther than `sqrt(radius2)` from `end`, or the count
 /// of points: four at a time, with one branch per four.
@@ -31,19 +31,21 @@ fn skip_near<const D: usize>(coords: &[f64], from: usize, end: &[f64; D], radius
     i
 }
 
-/// The first point from `from` on (points of three coordinates) that is not in the tube around
-/// `end`: the points `end + t n + q` with `n` the unit vector `axis`, `q` orthogonal to it,
-/// `|t| <= reach` and `|q| <= sqrt(radius2)`; or the count of points.
-fn skip_along(coords: &[f64], from: usize, end: &[f64; 3], axis: &[f64; 3], radius2: f64, reach: f64) -> usize {
+/// The first point from `from` on (points of three coordinates) that is not in the neighbourhood
+/// `hood` of `end`, or the count of points.
+fn skip_within(coords: &[f64], from: usize, end: &[f64; 3], hood: &Neighbourhood) -> usize {
+    let [a, b] = &hood.across;
+    let w = &hood.depth;
     let n = coords.len() / 3;
     let mut i = from;
     while i < n {
         let p = &coords[3 * i..3 * i + 3];
         let d = [p[0] - end[0], p[1] - end[1], p[2] - end[2]];
-        let t = d[0] * axis[0] + d[1] * axis[1] + d[2] * axis[2];
-        let q = [d[0] - t * axis[0], d[1] - t * axis[1], d[2] - t * axis[2]];
-        // Negated, so that NaN leaves the tube.
-        if !(t.abs() <= reach && q[0] * q[0] + q[1] * q[1] + q[2] * q[2] <= radius2) {
+        let da = a[0] * d[0] + a[1] * d[1] + a[2] * d[2];
+        let db = b[0] * d[0] + b[1] * d[1] + b[2] * d[2];
+        let dw = w[0] * d[0] + w[1] * d[1] + w[2] * d[2];
+        // Negated, so that NaN leaves the neighbourhood.
+        if !(dw.abs() <= hood.reach && da * da + db * db <= hood.radius2) {
             break;
         }
         i += 1;
@@ -68,10 +70,6 @@ pub(super) const MAX_MAP_DIM: usize = 4;
 
 /// A margin against rounding for bounds that are exact in real arithmetic.
 const SAFETY: f64 = 1.0 - 1e-9;
-
-/// The tube's half-length at most this many times its radius: the rounding of its test and of
-/// the map's `J n` (about `1e-16` of the map) then stays within a hundredth of `SAFETY`'s margin.
-const TUBE_ASPECT: f64 = 1e4;
 
 /// The state of one reduction pass.
 pub(super) struct Pass<'a, M: ScreenMap> {
@@ -103,12 +101,9 @@ pub(super) struct Pass<'a, M: ScreenMap> {
     /// is near it, on screen and in its layer (negative: none).
     end_world: [f64; MAX_MAP_DIM],
     world_radius2: f64,
-    /// `M::view_axis()` of a linear map (three coordinates), and the tube along it around the last
-    /// sub-sample within which every point is near it, on screen and in its layer: its squared
-    /// radius and its half-length (negative: none).
-    axis: Option<[f64; 3]>,
-    tube_radius2: f64,
-    tube_reach: f64,
+    /// `M::neighbourhood` of the last sub-sample (maps of three coordinates): every point in it is
+    /// near that sub-sample, on screen and in its layer.
+    hood: Option<Neighbourhood>,
     /// Whether the cone has a constraint yet; its clockwise and counter-clockwise edges (in the
     /// mathematical orientation).
     narrowed: bool,
@@ -145,9 +140,7 @@ impl<'a, M: ScreenMap> Pass<'a, M> {
             end_at: ORIGIN,
             end_world: [0.0; MAX_MAP_DIM],
             world_radius2: -1.0,
-            axis: if M::DIM == 3 { lipschitz.and(map.view_axis()) } else { None },
-            tube_radius2: 0.0,
-            tube_reach: -1.0,
+            hood: None,
             narrowed: false,
             cw: (0.0, 0.0),
             ccw: (0.0, 0.0),
@@ -168,14 +161,16 @@ impl<'a, M: ScreenMap> Pass<'a, M> {
             // The common cases first, each implying that `visit` would find nothing to do. In
             // world coordinates, within the radius that keeps a point near the last sub-sample,
             // on screen and in its layer (linear maps only: no map needed) ...
-            if self.run_bits == 0 && self.world_radius2 >= 0.0 {
-                let end: &[f64; D] = self.end_world[..D].try_into().expect("D <= MAX_MAP_DIM");
-                i = skip_near::<D>(coords, i, end, self.world_radius2);
-                // ... or in the tube along the view direction, for points moving in depth ...
-                if let (Some(axis), 3) = (self.axis, D) {
-                    if self.tube_reach > 0.0 && i < n {
+            if self.run_bits == 0 && (self.world_radius2 >= 0.0 || self.hood.is_some()) {
+                if self.world_radius2 >= 0.0 {
+                    let end: &[f64; D] = self.end_world[..D].try_into().expect("D <= MAX_MAP_DIM");
+                    i = skip_near::<D>(coords, i, end, self.world_radius2);
+                }
+                // ... or in the map's neighbourhood of it (a camera's: long in depth) ...
+                if let (Some(hood), 3) = (&self.hood, D) {
+                    if i < n {
                         let end: &[f64; 3] = self.end_world[..3].try_into().expect("D = 3");
-                        i = skip_along(coords, i, end, &axis, self.tube_radius2, self.tube_reach);
+                        i = skip_within(coords, i, end, hood);
                     }
                 }
                 if i == n {
@@ -249,32 +244,27 @@ impl<'a, M: ScreenMap> Pass<'a, M> {
         self.end = i;
         self.end_at = p;
         self.world_radius2 = -1.0;
-        self.tube_reach = -1.0;
-        let Some(lipschitz) = self.lipschitz else { return };
+        self.hood = None;
         if !self.on_screen(p) {
             return;
         }
-        // A point within r / L of the end in the world is within r of it on screen: with r the
-        // sub-sampling radius or less, it is near; with r at most the end's distance to the edges
-        // of the grown viewport, it is on screen.
+        // A point within r on screen of the end is near it, with r the sub-sampling radius or
+        // less; with r at most the end's distance to the edges of the grown viewport, on screen.
         let inside = (p.x - self.lo).min(self.right - p.x).min(p.y - self.lo).min(self.bottom - p.y);
+        let pixels = self.sub.min(inside);
         let world = self.point(i);
-        let screen_radius = self.sub.min(inside) / lipschitz;
-        let layer_reach = self.map.layer_reach(world);
-        let radius = screen_radius.min(layer_reach) * SAFETY;
-        if radius > 0.0 {
-            self.end_world[..M::DIM].copy_from_slice(world);
-            self.world_radius2 = radius * radius;
-            // A point `t n + q` from the end (`q` orthogonal to `n`) moves `J q` on screen, at most
-            // `L |q|`, since `J n = 0`; and it is at most `|t| + |q|` from the end in the world.
-            // So `|q| <= r / L` and `|t| <= layer reach - r / L` keep it near, on screen and in
-            // its layer.
-            let tube = screen_radius * SAFETY;
-            let reach = (layer_reach - tube).min(TUBE_ASPECT * tube) * SAFETY;
-            if self.axis.is_some() && reach > 0.0 {
-                self.tube_radius2 = tube * tube;
-                self.tube_reach = reach;
+        if let Some(lipschitz) = self.lipschitz {
+            // Within r / L in the world, within r on screen.
+            let radius = (pixels / lipschitz).min(self.map.layer_reach(world)) * SAFETY;
+            if radius > 0.0 {
+                self.world_radius2 = radius * radius;
             }
+        }
+        if M::DIM == 3 {
+            self.hood = self.map.neighbourhood(world, pixels * SAFETY);
+        }
+        if self.world_radius2 >= 0.0 || self.hood.is_some() {
+            self.end_world[..M::DIM].copy_from_slice(world);
         }
     }
 

@@ -357,11 +357,12 @@ fn off_screen_runs_keep_their_ends() {
 proptest! {
     #![proptest_config(ProptestConfig::with_cases(64))]
 
-    /// The tube along the view direction (orthographic cameras) keeps exactly the points that the
-    /// exact path keeps, for curves that run mostly in depth (which the tube passes over), seen
-    /// through turned and also skewed rotations, with many slices and near the viewport's edges.
+    /// A camera's neighbourhood, long in depth, keeps exactly the points that the exact path
+    /// keeps, for curves that run mostly along the line of sight (which it passes over), seen
+    /// orthographically through turned and skewed rotations and in perspective, with many slices
+    /// and near the viewport's edges.
     #[test]
-    fn the_tube_along_the_view_changes_nothing(
+    fn the_neighbourhood_along_the_line_of_sight_changes_nothing(
         n in 2usize..3000,
         depth_step in 0.00001f64..0.002,
         wobble in 0.0f64..0.002,
@@ -369,30 +370,38 @@ proptest! {
         yaw in -3.2f64..3.2,
         pitch in -1.5f64..1.5,
         skew in prop::collection::vec(-0.5f64..0.5, 9),
-        skewed in any::<bool>(),
+        kind in 0usize..3,
         at in prop::collection::vec(-1.2f64..1.2, 2),
         layers in 1u32..40,
         tolerance in prop::sample::select(vec![0.1, 0.5, 2.0]),
     ) {
         let (cy, sy, cp, sp) = (yaw.cos(), yaw.sin(), pitch.cos(), pitch.sin());
-        // tilt(pitch) * front * spin(-yaw), as the 3D view makes it; perhaps skewed.
+        // tilt(pitch) * front * spin(-yaw), as the 3D view makes it; kind 1 skews it.
         let mut rotation = [cy, sy, 0.0, -sp * -sy, -sp * cy, cp, cp * -sy, cp * cy, sp];
-        if skewed {
+        if kind == 1 {
             for (r, s) in rotation.iter_mut().zip(&skew) {
                 *r += s;
             }
         }
-        let camera = Camera::new(rotation, [0.0; 3], 1.0, 80.0, [100.0, 75.0], None, layers).unwrap();
-        let Some(axis) = camera.view_axis() else { return Ok(()) };
-        // From a point seen at `at` (within the viewport or a little beyond), along the view
-        // direction with a wobble across it.
+        let eye = (kind == 2).then_some(3.5);
+        let camera = Camera::new(rotation, [0.0; 3], 1.0, 80.0, [100.0, 75.0], eye, layers).unwrap();
+        let row = |k: usize| [rotation[3 * k], rotation[3 * k + 1], rotation[3 * k + 2]];
+        let (r0, r1, r2) = (row(0), row(1), row(2));
+        // From a point seen near `at` (within the viewport or a little beyond), along the line of
+        // sight (away from the eye in perspective, where the rotation is orthonormal), with a
+        // wobble across it.
         let start = [at[0] * 1.2, at[1], -0.5];
+        let sight = match eye {
+            None => [r0[1] * r1[2] - r0[2] * r1[1], r0[2] * r1[0] - r0[0] * r1[2], r0[0] * r1[1] - r0[1] * r1[0]],
+            Some(e) => [start[0] - e * r2[0], start[1] - e * r2[1], start[2] - e * r2[2]],
+        };
+        let length = sight.iter().map(|c| c * c).sum::<f64>().sqrt();
         let space: Vec<f64> = (0..n)
             .flat_map(|i| {
-                let t = i as f64 * depth_step;
+                let t = i as f64 * depth_step / length;
                 let w = wobble * seed[i % seed.len()];
                 let v = wobble * seed[(7 * i + 3) % seed.len()];
-                (0..3).map(move |k| start[k] + t * axis[k] + w * rotation[k] + v * rotation[3 + k])
+                (0..3).map(move |k| start[k] + t * sight[k] + w * r0[k] + v * r1[k])
             })
             .collect();
         let screen = Screen { width: 200.0, height: 150.0, margin: 2.0, tolerance, length_error: f64::INFINITY };
@@ -415,14 +424,16 @@ fn a_point_not_finite_in_a_dense_stretch_is_kept_with_its_neighbours() {
     reduce(&flat, &Plain(map), &screen, &mut exact).unwrap();
     assert_eq!(fast.indices(), exact.indices());
     assert!(fast.indices().windows(3).any(|w| w == [199, 200, 201]), "{:?}", fast.indices());
-    // The same in 3D, with the tube along the view.
+    // The same in 3D, with the camera's neighbourhood, orthographic and in perspective.
     let space: Vec<f64> = (0..400).flat_map(|i| [0.2, f64::from(i) * 1e-5, 0.1]).collect();
     let mut space = space;
     space[3 * 200 + 1] = f64::NAN;
     let front = [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -1.0, 0.0];
-    let camera = Camera::new(front, [0.0; 3], 1.0, 100.0, [50.0, 50.0], None, 20).unwrap();
-    reduce(&space, &camera, &screen, &mut fast).unwrap();
-    reduce(&space, &Plain(camera), &screen, &mut exact).unwrap();
-    assert_eq!(fast.indices(), exact.indices());
-    assert!(fast.indices().windows(3).any(|w| w == [199, 200, 201]), "{:?}", fast.indices());
+    for eye in [None, Some(3.5)] {
+        let camera = Camera::new(front, [0.0; 3], 1.0, 100.0, [50.0, 50.0], eye, 20).unwrap();
+        reduce(&space, &camera, &screen, &mut fast).unwrap();
+        reduce(&space, &Plain(camera), &screen, &mut exact).unwrap();
+        assert_eq!(fast.indices(), exact.indices());
+        assert!(fast.indices().windows(3).any(|w| w == [199, 200, 201]), "{:?}", fast.indices());
+    }
 }
