@@ -18,7 +18,7 @@ pub struct ExactStencil {
 
 /// The stencil of the refined point `i` of one level applied to `n` coarse points.
 ///
-/// This is the exact counterpart of what [`Refiner::refine`] computes in floating point, for
+/// This is the exact counterpart of what [`Refiner::refine`](crate::Refiner::refine) computes in floating point, for
 /// showing "which coarse points made this point, with which weights".
 pub fn exact_stencil(scheme: &Scheme, n: usize, i: usize, topology: Topology) -> Result<ExactStencil> {
     let needed = topology.min_points();
@@ -63,7 +63,7 @@ pub fn exact_stencil(scheme: &Scheme, n: usize, i: usize, topology: Topology) ->
 /// The stencil of the refined point `i` of one level of `mask` applied to `n` coarse points:
 /// `p_{i - a j}` on the coarse points `j` (wrapped for closed polygons); for open polylines, the
 /// point `i` of the kept window with the phantoms' extrapolation folded in (see
-/// [`super::phantom`]), so the weights are on the real points only.
+/// the `phantom` module of `refine`), so the weights are on the real points only.
 pub fn exact_mask_stencil(mask: &Mask, n: usize, i: usize, topology: Topology) -> Result<ExactStencil> {
     let needed = topology.min_points();
     if n < needed {

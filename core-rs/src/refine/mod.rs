@@ -122,7 +122,7 @@ impl Refiner {
         }
     }
 
-    /// A refiner for an arbitrary mask; open polylines get phantom ends ([`phantom`]): the
+    /// A refiner for an arbitrary mask; open polylines get phantom ends (the `phantom` module): the
     /// polyline is extended by the polynomial of the mask's generation degree through the
     /// nearest points, and the window over the coarse polyline's parameters is kept.
     pub fn from_mask(mask: &Mask) -> Refiner {
@@ -202,7 +202,7 @@ impl Refiner {
 
     /// Points after `levels` levels from `n` points: `n a^L` closed, `(n - 1) a^L + 1` open
     /// (for a mask without the family's ends, `(n - 1) a^L` when its centre is a half-integer:
-    /// see [`phantom`]).
+    /// see the `phantom` module).
     ///
     /// `None` when the count does not fit in 128 bits.
     pub fn output_count(&self, n: usize, levels: u32, topology: Topology) -> Option<u128> {
