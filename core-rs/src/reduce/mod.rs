@@ -25,7 +25,9 @@
 //!    `t - e` of it: the Hausdorff distance of the two is at most `t - e`.
 //! 3. **Runs outside the viewport**: consecutive points strictly beyond one edge of the viewport
 //!    grown by a margin (a half-plane, convex) draw nothing in it; the run is replaced by its
-//!    first and last points, whose segment lies in the same half-plane.
+//!    first and last points, whose segment lies in the same half-plane. For a linear map, the
+//!    points within `depth / L` in the world of a point `depth` pixels beyond those edges go on
+//!    with the run without being projected.
 //!
 //! By the triangle inequality for the Hausdorff distance, the reduced and the full polylines are
 //! within `t` of each other, restricted to the grown viewport. The first and last points are

@@ -53,6 +53,38 @@ fn skip_within(coords: &[f64], from: usize, end: &[f64; 3], hood: &Neighbourhood
     i
 }
 
+/// The first point from `from` on that is farther than `sqrt(radius2)` from `center` (or not
+/// finite), or the count of points; the points before it enter the box `lo`, `hi`.
+fn skip_beyond<const D: usize>(
+    coords: &[f64],
+    from: usize,
+    center: &[f64; D],
+    radius2: f64,
+    (lo, hi): &mut ([f64; MAX_MAP_DIM], [f64; MAX_MAP_DIM]),
+) -> usize {
+    let n = coords.len() / D;
+    let (mut least, mut most) = (*lo, *hi);
+    let mut i = from;
+    while i < n {
+        let p = &coords[i * D..(i + 1) * D];
+        let mut d2 = 0.0;
+        for k in 0..D {
+            let t = p[k] - center[k];
+            d2 += t * t;
+        }
+        if d2 > radius2 || d2.is_nan() {
+            break;
+        }
+        for k in 0..D {
+            least[k] = least[k].min(p[k]);
+            most[k] = most[k].max(p[k]);
+        }
+        i += 1;
+    }
+    (*lo, *hi) = (least, most);
+    i
+}
+
 /// Outcode bits: beyond the left, right, top and bottom edge of the grown viewport (none for a
 /// point that cannot be drawn).
 fn outcode(p: ScreenPoint, lo: f64, right: f64, bottom: f64) -> u8 {
@@ -186,6 +218,12 @@ impl<'a, M: ScreenMap> Pass<'a, M> {
                 self.run_bits &= code;
                 self.run_len += 1;
                 self.left_out::<D>(i);
+                // The points after it within the world radius that keeps them beyond the same
+                // edges go on with the run too (linear maps): into the box, not mapped.
+                let after = self.skip_run::<D>(i, p);
+                self.run_len = self.run_len.saturating_add(after - (i + 1));
+                i = after;
+                continue;
             } else if !near {
                 self.visit(i, at(i - 1), p);
             }
@@ -203,6 +241,33 @@ impl<'a, M: ScreenMap> Pass<'a, M> {
             lo[k] = lo[k].min(c);
             hi[k] = hi[k].max(c);
         }
+    }
+
+    /// After point `i` (at `p`) went on with a run beyond the edges `run_bits`: the first point
+    /// after it that may not go on with the run (or the count of points), the points between
+    /// entered into the box of those left out. For a linear map (Lipschitz constant `L`), every
+    /// point within `depth / L` of `p` in the world, `depth` the least distance of `p` beyond one
+    /// of those edges, is beyond them too, less a margin for the rounding of the map.
+    fn skip_run<const D: usize>(&mut self, i: usize, p: ScreenPoint) -> usize {
+        let Some(lipschitz) = self.lipschitz else { return i + 1 };
+        let bits = self.run_bits;
+        let mut depth = f64::INFINITY;
+        for (bit, beyond) in [(1, self.lo - p.x), (2, p.x - self.right), (4, self.lo - p.y), (8, p.y - self.bottom)] {
+            if bits & bit != 0 {
+                depth = depth.min(beyond);
+            }
+        }
+        let world = self.point(i);
+        // The map's rounding is a few units in the last place of its terms, at most about
+        // |x| + |y| + 2 L |p|_1 (the terms of a x + b y + e, say, with e = x - a x - b y).
+        let terms = p.x.abs() + p.y.abs() + 2.0 * lipschitz * world.iter().map(|c| c.abs()).sum::<f64>();
+        let radius = (depth * SAFETY - 1e-12 * terms) / lipschitz;
+        if !(radius > 0.0 && radius.is_finite()) {
+            return i + 1;
+        }
+        let center: &[f64; D] = world.try_into().expect("D = M::DIM");
+        let outside = self.out.outside.get_or_insert(([f64::INFINITY; MAX_MAP_DIM], [f64::NEG_INFINITY; MAX_MAP_DIM]));
+        skip_beyond::<D>(self.coords, i + 1, center, radius * radius, outside)
     }
 
     fn point(&self, i: usize) -> &'a [f64] {

@@ -239,7 +239,7 @@ proptest! {
 
     /// Passing over points in world coordinates (linear maps) keeps exactly the points that
     /// the exact path keeps: skewed affine views and orthographic cameras, near the edges
-    /// and the depth slices.
+    /// and the depth slices, and in runs beyond the edges.
     #[test]
     fn the_world_space_shortcut_changes_nothing(
         n in 2usize..3000,
@@ -256,6 +256,8 @@ proptest! {
         reduce(&flat, &affine, &screen, &mut fast).unwrap();
         reduce(&flat, &Plain(affine), &screen, &mut exact).unwrap();
         prop_assert_eq!(fast.indices(), exact.indices());
+        // The box of the points left out beyond the edges too (the world-space runs fill it).
+        prop_assert_eq!(fast.outside_bounds(2), exact.outside_bounds(2));
         // The walk lifted into 3D, seen by an orthographic camera with many slices.
         let space: Vec<f64> =
             flat.chunks(2).enumerate().flat_map(|(i, p)| [p[0], p[1], (i as f64 * step * 3.0).sin()]).collect();
@@ -266,6 +268,7 @@ proptest! {
         reduce(&space, &camera, &screen, &mut fast).unwrap();
         reduce(&space, &Plain(camera), &screen, &mut exact).unwrap();
         prop_assert_eq!(fast.indices(), exact.indices());
+        prop_assert_eq!(fast.outside_bounds(3), exact.outside_bounds(3));
     }
 }
 
@@ -409,6 +412,7 @@ proptest! {
         reduce(&space, &camera, &screen, &mut fast).unwrap();
         reduce(&space, &Plain(camera), &screen, &mut exact).unwrap();
         prop_assert_eq!(fast.indices(), exact.indices());
+        prop_assert_eq!(fast.outside_bounds(3), exact.outside_bounds(3));
     }
 }
 
