@@ -75,9 +75,14 @@ fn skip_beyond<const D: usize>(
         if d2 > radius2 || d2.is_nan() {
             break;
         }
+        // Finite here (d2 is): plain comparisons, not `f64::min`'s NaN handling (slow in wasm).
         for k in 0..D {
-            least[k] = least[k].min(p[k]);
-            most[k] = most[k].max(p[k]);
+            if p[k] < least[k] {
+                least[k] = p[k];
+            }
+            if p[k] > most[k] {
+                most[k] = p[k];
+            }
         }
         i += 1;
     }
