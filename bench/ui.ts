@@ -194,8 +194,8 @@ async function drag2d(page: Page, label: string, levels: number): Promise<string
   return row(label, count, await drag(page, { ...at, counter: canvas, rendered: canvas }));
 }
 
-async function drag3d(page: Page): Promise<string> {
-  await page.goto(`${BASE}${LINK_3D}`);
+async function drag3d(page: Page, perspective: boolean): Promise<string> {
+  await page.goto(`${BASE}${LINK_3D}${perspective ? '&proj=persp' : ''}`);
   const panel = page.getByTestId('refined-curve');
   await panel.waitFor();
   await settled(page, '[data-testid="space-view"]');
@@ -205,12 +205,21 @@ async function drag3d(page: Page): Promise<string> {
   if (!box) throw new Error('no 3D panel on screen');
   // Where control point 0 of the seam (25) is drawn, t = 0: theta = pi/2 - b, phi = 0, so
   // (cos theta, 0, sin theta) with r = 1, b = 0.4. The front view (yaw 0, pitch 0) shows x to the
-  // right and z up, at 0.88 of the half-panel per unit (the bounding sphere fills 88%).
+  // right and z up, at 0.88 of the half-panel per unit (the bounding sphere fills 88%). In
+  // perspective, with the eye at 3.5 radii, the sphere's outline is fitted instead: the scale is
+  // sqrt(3.5^2 - 1) / 3.5 of that, and the point (depth 0) is not magnified.
   const theta = Math.PI / 2 - 0.4;
-  const scale = (0.88 * Math.min(box.width, box.height)) / 2;
+  const fit = perspective ? Math.sqrt(3.5 ** 2 - 1) / 3.5 : 1;
+  const scale = (fit * 0.88 * Math.min(box.width, box.height)) / 2;
   const p = { x: box.width / 2 + scale * Math.cos(theta), y: box.height / 2 - scale * Math.sin(theta) };
   const at = { x: box.x + p.x, y: box.y + p.y, target: '[data-testid="refined-curve"]', kind: 'pointer' as const };
-  return row('3D 1M', count, await drag(page, { ...at, counter: '[data-testid="space-view"]', rendered: '#none' }));
+  const label = perspective ? '3D 1M, perspective' : '3D 1M';
+  const yaw = await page.getByTestId('space-view').getAttribute('data-yaw');
+  const measured = await drag(page, { ...at, counter: '[data-testid="space-view"]', rendered: '#none' });
+  // A drag that missed the point would turn the camera instead (and measure something else).
+  if ((await page.getByTestId('space-view').getAttribute('data-yaw')) !== yaw)
+    throw new Error(`${label}: no point grabbed`);
+  return row(label, count, measured);
 }
 
 const preview = await startPreview(PORT, DIST);
@@ -233,7 +242,8 @@ try {
   console.log(`| ${columns.join(' | ')} |`);
   console.log('|---|---|---|---|---|---|---|---|---|---|');
   for (const c of CASES_2D.filter((c) => c.label.includes(ONLY))) console.log(await drag2d(page, c.label, c.levels));
-  if ('3D 1M'.includes(ONLY)) console.log(await drag3d(page));
+  if ('3D 1M'.includes(ONLY)) console.log(await drag3d(page, false));
+  if ('3D 1M, perspective'.includes(ONLY)) console.log(await drag3d(page, true));
   await browser.close();
 } finally {
   preview.stop();
