@@ -188,7 +188,7 @@ impl ScreenMap for Camera {
     ///
     /// - Orthographic: the pixel moves `|s| |(du, dv)|`, so `a = r0`, `b = r1` and
     ///   `radius = pixels / |s|`.
-    /// - Perspective (`g = E - w`, `g0` that of `e`, at least `1e-6 E`):
+    /// - Perspective (`g = E - w`, `g0` that of `e`, at least `E / 8`):
     ///   `E u / g - E u0 / g0 = (E / g) (du + (u0 / g0) dw)`, so `a = r0 + (u0 / g0) r2` and
     ///   `b = r1 + (v0 / g0) r2`; with `|dw| <= reach <= g0 / 2`, `g >= g0 - reach`, which gives
     ///   `radius = pixels (g0 - reach) / (|s| E)`.
@@ -196,6 +196,7 @@ impl ScreenMap for Camera {
     /// `reach` is at most the depth to the nearest slice boundary and `1e4` times the radius, and
     /// the rotation must be far from singular (`|det R| >= |r0| |r1| |r2| / 2`): the rounding of
     /// the forms then stays a tiny fraction of the radius. The view's rotations are orthonormal.
+    /// A margin for the map's own rounding, relative to its terms, comes off `pixels` first.
     fn neighbourhood(&self, p: &[f64], pixels: f64) -> Option<Neighbourhood> {
         let m = &self.rotation;
         let (r0, r1, r2) = ([m[0], m[1], m[2]], [m[3], m[4], m[5]], [m[6], m[7], m[8]]);
@@ -211,26 +212,33 @@ impl ScreenMap for Camera {
         let (u, v, w) = (dot(&r0, q), dot(&r1, q), dot(&r2, q));
         let slab = self.slab(w);
         let scale = self.scale.abs();
-        let (across, radius, reach) = match self.eye {
-            None => {
-                let radius = pixels / scale;
-                ([r0, r1], radius, slab.min(1e4 * radius))
-            }
+        // The largest magnification `f` in the neighbourhood, how far it reaches in depth, and
+        // the rows across the line of sight.
+        let (f_max, reach, across) = match self.eye {
+            None => (1.0, slab.min(1e4 * pixels / scale), [r0, r1]),
             Some(eye) => {
                 let g0 = eye - w;
-                // Well in front of the eye, so that every point of it is drawn (the map's cut-off
-                // is `g > 1e-9`) and the divide is well conditioned.
-                if !(g0 >= 1e-6 * eye && g0 > 4e-9) {
+                // Well in front of the eye (`f <= 16`), so that every point of it is drawn (the
+                // map's cut-off is `g > 1e-9`) and the divide is well conditioned.
+                if !(g0 >= eye / 8.0 && g0 > 4e-9) {
                     return None;
                 }
                 let reach = slab.min(g0 / 2.0);
-                let radius = pixels * (g0 - reach) / (scale * eye);
+                let f_max = eye / (g0 - reach);
                 let (alpha, beta) = (u / g0, v / g0);
                 let a = [r0[0] + alpha * r2[0], r0[1] + alpha * r2[1], r0[2] + alpha * r2[2]];
                 let b = [r1[0] + beta * r2[0], r1[1] + beta * r2[1], r1[2] + beta * r2[2]];
-                ([a, b], radius, reach.min(1e4 * radius))
+                (f_max, reach.min(1e4 * pixels / (scale * f_max)), [a, b])
             }
         };
+        // The map's rounding is a few units in the last place of its terms, the origin and
+        // `|s| f (R (p - c))` for the points of the neighbourhood: kept out of the pixels.
+        let sum = |v: &[f64; 3]| v.iter().map(|c| c.abs()).sum::<f64>();
+        let row_max = norm(&r0).max(norm(&r1)).max(norm(&r2));
+        let terms = self.origin[0].abs()
+            + self.origin[1].abs()
+            + scale * f_max * row_max * (sum(&q) + sum(&self.center) + 3.0 * reach);
+        let radius = (pixels - 1e-12 * terms) / (scale * f_max);
         (radius > 0.0 && radius.is_finite() && reach > 0.0).then_some(Neighbourhood {
             across,
             radius2: radius * radius,
@@ -294,5 +302,50 @@ mod tests {
         assert!(Camera::new(front, [f64::NAN, 0.0, 0.0], 1.0, 1.0, [0.0; 2], None, 20).is_err());
         assert!(Camera::new(front, [0.0; 3], 1.0, 1.0, [0.0; 2], Some(f64::INFINITY), 20).is_err());
         assert!(Camera::new(front, [0.0; 3], 1.0, 1.0, [0.0; 2], None, 0).is_err());
+    }
+
+    /// Every point of a camera's neighbourhood lands within the pixels asked for and in the
+    /// point's slice: points on its boundary and corners, turned views, both projections.
+    #[test]
+    fn a_camera_neighbourhood_holds_what_it_says() {
+        let (yaw, pitch) = (0.7f64, -0.4f64);
+        let (cy, sy, cp, sp) = (yaw.cos(), yaw.sin(), pitch.cos(), pitch.sin());
+        let rotation = [cy, sy, 0.0, -sp * -sy, -sp * cy, cp, cp * -sy, cp * cy, sp];
+        for eye in [None, Some(3.5)] {
+            let camera = Camera::new(rotation, [0.1, 0.0, -0.2], 1.0, 150.0, [160.0, 120.0], eye, 20).unwrap();
+            for e in [[0.3, -0.2, 0.5], [-0.6, 0.1, 0.05], [0.0, 0.0, 0.0]] {
+                let at = camera.map(&e);
+                let hood = camera.neighbourhood(&e, 0.25).expect("a neighbourhood");
+                assert!(hood.reach > 0.0 && hood.radius2 > 0.0);
+                // Offsets with a . d and b . d on the radius and w . d at +-reach: solve R' d = t
+                // for the rows a, b, w (Cramer's rule).
+                let rows = [hood.across[0], hood.across[1], hood.depth];
+                let det3 = |m: [[f64; 3]; 3]| {
+                    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
+                        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+                        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+                };
+                let radius = hood.radius2.sqrt();
+                for k in 0..16 {
+                    let angle = std::f64::consts::TAU * f64::from(k) / 16.0;
+                    for depth in [-hood.reach, 0.0, hood.reach] {
+                        let t = [radius * angle.cos(), radius * angle.sin(), depth];
+                        let d: Vec<f64> = (0..3)
+                            .map(|j| {
+                                let mut m = rows;
+                                for (r, row) in m.iter_mut().enumerate() {
+                                    row[j] = t[r];
+                                }
+                                det3(m) / det3(rows)
+                            })
+                            .collect();
+                        let p = camera.map(&[e[0] + d[0], e[1] + d[1], e[2] + d[2]]);
+                        let moved = (p.x - at.x).hypot(p.y - at.y);
+                        assert!(moved <= 0.25 * (1.0 + 1e-6), "{eye:?} {e:?}: moved {moved}");
+                        assert_eq!(p.layer, at.layer, "{eye:?} {e:?}");
+                    }
+                }
+            }
+        }
     }
 }

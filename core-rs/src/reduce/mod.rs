@@ -141,6 +141,12 @@ impl Reduced {
 pub fn reduce<M: ScreenMap>(coords: &[f64], map: &M, screen: &Screen, out: &mut Reduced) -> Result<()> {
     screen.check()?;
     let dim = M::DIM;
+    if dim == 0 || dim > MAX_MAP_DIM {
+        return Err(Error::OutOfRange {
+            what: "map",
+            detail: format!("points of {dim} coordinates; a map takes 1 to {MAX_MAP_DIM}"),
+        });
+    }
     if coords.len() % dim != 0 {
         return Err(Error::RaggedBuffer { len: coords.len(), dim });
     }

@@ -341,6 +341,23 @@ fn degenerate_polylines() {
     }
 }
 
+/// A map of five coordinates (more than a reduction takes).
+struct Wide;
+
+impl ScreenMap for Wide {
+    const DIM: usize = 5;
+    fn map(&self, point: &[f64]) -> ScreenPoint {
+        ScreenPoint { x: point[0], y: point[1], layer: 0 }
+    }
+}
+
+#[test]
+fn a_map_of_too_many_coordinates_is_refused() {
+    let mut out = Reduced::new();
+    let result = reduce(&[0.0; 10], &Wide, &Screen::new(10.0, 10.0), &mut out);
+    assert!(matches!(result, Err(Error::OutOfRange { what: "map", .. })), "{result:?}");
+}
+
 #[test]
 fn off_screen_runs_keep_their_ends() {
     // Left of the viewport from point 1 to point 8, then back in.
