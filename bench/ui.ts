@@ -214,11 +214,12 @@ async function drag3d(page: Page, perspective: boolean): Promise<string> {
   const p = { x: box.width / 2 + scale * Math.cos(theta), y: box.height / 2 - scale * Math.sin(theta) };
   const at = { x: box.x + p.x, y: box.y + p.y, target: '[data-testid="refined-curve"]', kind: 'pointer' as const };
   const label = perspective ? '3D 1M, perspective' : '3D 1M';
-  const yaw = await page.getByTestId('space-view').getAttribute('data-yaw');
+  const view = page.getByTestId('space-view');
+  const camera = async () => `${await view.getAttribute('data-yaw')},${await view.getAttribute('data-pitch')}`;
+  const before = await camera();
   const measured = await drag(page, { ...at, counter: '[data-testid="space-view"]', rendered: '#none' });
   // A drag that missed the point would turn the camera instead (and measure something else).
-  if ((await page.getByTestId('space-view').getAttribute('data-yaw')) !== yaw)
-    throw new Error(`${label}: no point grabbed`);
+  if ((await camera()) !== before) throw new Error(`${label}: no point grabbed`);
   return row(label, count, measured);
 }
 

@@ -54,6 +54,15 @@ pub trait ScreenMap {
         f64::INFINITY
     }
 
+    /// The size of the terms the map sums to place `point` at `at` (a linear map, Lipschitz
+    /// constant `lipschitz`): its rounding is a few units in the last place of that, which a
+    /// world-space shortcut of [`reduce`](crate::reduce) keeps out of its pixels. By default
+    /// `|x| + |y| + 2 L |point|_1`, which bounds the terms of `a x + b y + e`, say, as
+    /// `e = x - a x - b y`.
+    fn magnitude(&self, point: &[f64], at: ScreenPoint, lipschitz: f64) -> f64 {
+        at.x.abs() + at.y.abs() + 2.0 * lipschitz * point.iter().map(|c| c.abs()).sum::<f64>()
+    }
+
     /// For a map of three coordinates: a neighbourhood of `point` whose points all land within
     /// `pixels` of it on screen, and in its layer (in real arithmetic), if the map can give one. It
     /// lets [`reduce`](crate::reduce) pass over the points in it without mapping them; a camera's
@@ -183,6 +192,12 @@ impl ScreenMap for Camera {
         self.eye.is_none().then(|| operator_norm(&m[0..3], &m[3..6]) * self.scale.abs())
     }
 
+    /// The default's terms with the scene centre's too (`p - c` is rounded before the rotation).
+    fn magnitude(&self, p: &[f64], at: ScreenPoint, lipschitz: f64) -> f64 {
+        let sum = |v: &[f64]| v.iter().map(|c| c.abs()).sum::<f64>();
+        at.x.abs() + at.y.abs() + 2.0 * lipschitz * (sum(p) + sum(&self.center))
+    }
+
     /// With `(u, v, w) = R (p - c)` and `d = p - e`, the offsets `du = r0 . d`, `dv = r1 . d` and
     /// `dw = r2 . d` are linear in `d` (rows `r0`, `r1`, `r2` of `R`).
     ///
@@ -194,9 +209,10 @@ impl ScreenMap for Camera {
     ///   `radius = pixels (g0 - reach) / (|s| E)`.
     ///
     /// `reach` is at most the depth to the nearest slice boundary and `1e4` times the radius, and
-    /// the rotation must be far from singular (`|det R| >= |r0| |r1| |r2| / 2`): the rounding of
-    /// the forms then stays a tiny fraction of the radius. The view's rotations are orthonormal.
-    /// A margin for the map's own rounding, relative to its terms, comes off `pixels` first.
+    /// the rotation must be far from singular (`|det R| >= |r0| |r1| |r2| / 2`, no row under half
+    /// the longest): the rounding of the forms then stays a tiny fraction of the radius. The
+    /// view's rotations are orthonormal. A margin for the map's own rounding, relative to its
+    /// terms, comes off `pixels` first.
     fn neighbourhood(&self, p: &[f64], pixels: f64) -> Option<Neighbourhood> {
         let m = &self.rotation;
         let (r0, r1, r2) = ([m[0], m[1], m[2]], [m[3], m[4], m[5]], [m[6], m[7], m[8]]);
@@ -204,7 +220,10 @@ impl ScreenMap for Camera {
         let norm = |r: &[f64; 3]| dot(r, *r).sqrt();
         let det = m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6])
             + m[2] * (m[3] * m[7] - m[4] * m[6]);
-        let conditioned = det.abs() >= 0.5 * norm(&r0) * norm(&r1) * norm(&r2); // false for NaN
+        let (n0, n1, n2) = (norm(&r0), norm(&r1), norm(&r2));
+        let row_max = n0.max(n1).max(n2);
+        // Rows nearly orthogonal and of nearly one length (false for NaN).
+        let conditioned = det.abs() >= 0.5 * n0 * n1 * n2 && n0.min(n1).min(n2) >= 0.5 * row_max;
         if !(conditioned && pixels > 0.0 && pixels.is_finite()) {
             return None;
         }
@@ -233,11 +252,10 @@ impl ScreenMap for Camera {
         };
         // The map's rounding is a few units in the last place of its terms, the origin and
         // `|s| f (R (p - c))` for the points of the neighbourhood: kept out of the pixels.
-        let sum = |v: &[f64; 3]| v.iter().map(|c| c.abs()).sum::<f64>();
-        let row_max = norm(&r0).max(norm(&r1)).max(norm(&r2));
-        let terms = self.origin[0].abs()
-            + self.origin[1].abs()
-            + scale * f_max * row_max * (sum(&q) + sum(&self.center) + 3.0 * reach);
+        // (`reach / |r2|` is how far the neighbourhood reaches in the world along the depth row.)
+        let sum = |v: &[f64]| v.iter().map(|c| c.abs()).sum::<f64>();
+        let extent = sum(p) + sum(&self.center) + 3.0 * reach / n2;
+        let terms = self.origin[0].abs() + self.origin[1].abs() + scale * f_max * row_max * extent;
         let radius = (pixels - 1e-12 * terms) / (scale * f_max);
         (radius > 0.0 && radius.is_finite() && reach > 0.0).then_some(Neighbourhood {
             across,
@@ -271,6 +289,23 @@ impl Camera {
         let k = position.round().clamp(1.0, slices - 1.0);
         ((position - k).abs() * 2.0 * self.radius / slices - 1e-9 * self.radius).max(0.0)
     }
+}
+
+/// The solution `x` of `rows x = rhs` by Cramer's rule (tests only).
+#[cfg(test)]
+pub(crate) fn solve3(rows: [[f64; 3]; 3], rhs: [f64; 3]) -> [f64; 3] {
+    let det = |m: [[f64; 3]; 3]| {
+        m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1]) - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
+            + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
+    };
+    let whole = det(rows);
+    std::array::from_fn(|j| {
+        let mut m = rows;
+        for (r, row) in m.iter_mut().enumerate() {
+            row[j] = rhs[r];
+        }
+        det(m) / whole
+    })
 }
 
 #[cfg(test)]
@@ -317,28 +352,14 @@ mod tests {
                 let at = camera.map(&e);
                 let hood = camera.neighbourhood(&e, 0.25).expect("a neighbourhood");
                 assert!(hood.reach > 0.0 && hood.radius2 > 0.0);
-                // Offsets with a . d and b . d on the radius and w . d at +-reach: solve R' d = t
-                // for the rows a, b, w (Cramer's rule).
+                // Offsets with a . d and b . d on the radius and w . d at +-reach.
                 let rows = [hood.across[0], hood.across[1], hood.depth];
-                let det3 = |m: [[f64; 3]; 3]| {
-                    m[0][0] * (m[1][1] * m[2][2] - m[1][2] * m[2][1])
-                        - m[0][1] * (m[1][0] * m[2][2] - m[1][2] * m[2][0])
-                        + m[0][2] * (m[1][0] * m[2][1] - m[1][1] * m[2][0])
-                };
                 let radius = hood.radius2.sqrt();
                 for k in 0..16 {
                     let angle = std::f64::consts::TAU * f64::from(k) / 16.0;
                     for depth in [-hood.reach, 0.0, hood.reach] {
                         let t = [radius * angle.cos(), radius * angle.sin(), depth];
-                        let d: Vec<f64> = (0..3)
-                            .map(|j| {
-                                let mut m = rows;
-                                for (r, row) in m.iter_mut().enumerate() {
-                                    row[j] = t[r];
-                                }
-                                det3(m) / det3(rows)
-                            })
-                            .collect();
+                        let d = solve3(rows, t);
                         let p = camera.map(&[e[0] + d[0], e[1] + d[1], e[2] + d[2]]);
                         let moved = (p.x - at.x).hypot(p.y - at.y);
                         assert!(moved <= 0.25 * (1.0 + 1e-6), "{eye:?} {e:?}: moved {moved}");

@@ -263,10 +263,7 @@ impl<'a, M: ScreenMap> Pass<'a, M> {
             }
         }
         let world = self.point(i);
-        // The map's rounding is a few units in the last place of its terms, at most about
-        // |x| + |y| + 2 L |p|_1 (the terms of a x + b y + e, say, with e = x - a x - b y).
-        let terms = p.x.abs() + p.y.abs() + 2.0 * lipschitz * world.iter().map(|c| c.abs()).sum::<f64>();
-        let radius = (depth * SAFETY - 1e-12 * terms) / lipschitz;
+        let radius = (depth * SAFETY - 1e-12 * self.map.magnitude(world, p, lipschitz)) / lipschitz;
         if !(radius > 0.0 && radius.is_finite()) {
             return i + 1;
         }
@@ -324,7 +321,8 @@ impl<'a, M: ScreenMap> Pass<'a, M> {
         let pixels = self.sub.min(inside);
         let world = self.point(i);
         if let Some(lipschitz) = self.lipschitz {
-            // Within r / L in the world, within r on screen.
+            // Within r / L in the world, within r on screen (less the map's rounding).
+            let pixels = pixels - 1e-12 * self.map.magnitude(world, p, lipschitz);
             let radius = (pixels / lipschitz).min(self.map.layer_reach(world)) * SAFETY;
             if radius > 0.0 {
                 self.world_radius2 = radius * radius;

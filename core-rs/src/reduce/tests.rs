@@ -2,7 +2,7 @@
 //! by dense sampling), depth slices, arc length, degenerate input and off-screen runs.
 
 use super::*;
-use crate::screen::{Affine, Camera, ScreenPoint};
+use crate::screen::{solve3, Affine, Camera, Neighbourhood, ScreenPoint};
 use proptest::prelude::*;
 
 /// Distance from `p` to the segment `ab`.
@@ -379,8 +379,9 @@ proptest! {
 
     /// A camera's neighbourhood, long in depth, keeps exactly the points that the exact path
     /// keeps, for curves that run mostly along the line of sight (which it passes over), seen
-    /// orthographically through turned and skewed rotations and in perspective, with many slices
-    /// and near the viewport's edges.
+    /// orthographically through turned, skewed and unevenly scaled rotations, with a negative
+    /// scale, and in perspective (turned and skewed), with many slices, near the viewport's
+    /// edges, and zoomed in 1e5 times far from the scene's centre (large terms, small steps).
     #[test]
     fn the_neighbourhood_along_the_line_of_sight_changes_nothing(
         n in 2usize..3000,
@@ -390,37 +391,55 @@ proptest! {
         yaw in -3.2f64..3.2,
         pitch in -1.5f64..1.5,
         skew in prop::collection::vec(-0.5f64..0.5, 9),
-        kind in 0usize..3,
+        kind in 0usize..6,
+        zoom in prop::sample::select(vec![1.0, 1e5]),
         at in prop::collection::vec(-1.2f64..1.2, 2),
         layers in 1u32..40,
         tolerance in prop::sample::select(vec![0.1, 0.5, 2.0]),
     ) {
         let (cy, sy, cp, sp) = (yaw.cos(), yaw.sin(), pitch.cos(), pitch.sin());
-        // tilt(pitch) * front * spin(-yaw), as the 3D view makes it; kind 1 skews it.
+        // tilt(pitch) * front * spin(-yaw), as the 3D view makes it; kinds 1 and 5 skew it, 3
+        // scales its rows unevenly.
         let mut rotation = [cy, sy, 0.0, -sp * -sy, -sp * cy, cp, cp * -sy, cp * cy, sp];
-        if kind == 1 {
+        if kind == 1 || kind == 5 {
             for (r, s) in rotation.iter_mut().zip(&skew) {
                 *r += s;
             }
         }
-        let eye = (kind == 2).then_some(3.5);
-        let camera = Camera::new(rotation, [0.0; 3], 1.0, 80.0, [100.0, 75.0], eye, layers).unwrap();
+        if kind == 3 {
+            for (k, r) in rotation.iter_mut().enumerate() {
+                *r *= [2.0, 1.0, 1e-3][k / 3];
+            }
+        }
+        let eye = (kind == 2 || kind == 5).then_some(3.5);
+        let scale = 80.0 * zoom * if kind == 4 { -1.0 } else { 1.0 };
         let row = |k: usize| [rotation[3 * k], rotation[3 * k + 1], rotation[3 * k + 2]];
         let (r0, r1, r2) = (row(0), row(1), row(2));
-        // From a point seen near `at` (within the viewport or a little beyond), along the line of
-        // sight (away from the eye in perspective, where the rotation is orthonormal), with a
-        // wobble across it.
-        let start = [at[0] * 1.2, at[1], -0.5];
+        let dot = |r: [f64; 3], q: [f64; 3]| r[0] * q[0] + r[1] * q[1] + r[2] * q[2];
+        // From a point seen at `at` (in the viewport's units of 80 px, within it or a little
+        // beyond), along the line of sight (away from the eye in perspective), with a wobble
+        // across it, the steps smaller by the zoom.
+        let start = [0.3 + 0.1 * at[0], -0.2, 0.5 + 0.1 * at[1]];
+        let f0 = eye.map_or(1.0, |e| e / (e - dot(r2, start)));
+        let origin = [
+            100.0 + 80.0 * at[0] - scale * f0 * dot(r0, start),
+            75.0 - 80.0 * at[1] + scale * f0 * dot(r1, start),
+        ];
+        let camera = Camera::new(rotation, [0.0; 3], 1.0, scale, origin, eye, layers).unwrap();
         let sight = match eye {
             None => [r0[1] * r1[2] - r0[2] * r1[1], r0[2] * r1[0] - r0[0] * r1[2], r0[0] * r1[1] - r0[1] * r1[0]],
-            Some(e) => [start[0] - e * r2[0], start[1] - e * r2[1], start[2] - e * r2[2]],
+            Some(e) => {
+                // The eye, where R x = (0, 0, E), to the start.
+                let at_eye = solve3([r0, r1, r2], [0.0, 0.0, e]);
+                [start[0] - at_eye[0], start[1] - at_eye[1], start[2] - at_eye[2]]
+            }
         };
         let length = sight.iter().map(|c| c * c).sum::<f64>().sqrt();
         let space: Vec<f64> = (0..n)
             .flat_map(|i| {
                 let t = i as f64 * depth_step / length;
-                let w = wobble * seed[i % seed.len()];
-                let v = wobble * seed[(7 * i + 3) % seed.len()];
+                let w = wobble * seed[i % seed.len()] / zoom;
+                let v = wobble * seed[(7 * i + 3) % seed.len()] / zoom;
                 (0..3).map(move |k| start[k] + t * sight[k] + w * r0[k] + v * r1[k])
             })
             .collect();
@@ -431,6 +450,52 @@ proptest! {
         prop_assert_eq!(fast.indices(), exact.indices());
         prop_assert_eq!(fast.outside_bounds(3), exact.outside_bounds(3));
     }
+}
+
+/// A map that counts how many points it placed.
+struct Counting<M>(M, std::cell::Cell<usize>);
+
+impl<M: ScreenMap> ScreenMap for Counting<M> {
+    const DIM: usize = M::DIM;
+    fn map(&self, point: &[f64]) -> ScreenPoint {
+        self.1.set(self.1.get() + 1);
+        self.0.map(point)
+    }
+    fn lipschitz(&self) -> Option<f64> {
+        self.0.lipschitz()
+    }
+    fn layer_reach(&self, point: &[f64]) -> f64 {
+        self.0.layer_reach(point)
+    }
+    fn magnitude(&self, point: &[f64], at: ScreenPoint, lipschitz: f64) -> f64 {
+        self.0.magnitude(point, at, lipschitz)
+    }
+    fn neighbourhood(&self, point: &[f64], pixels: f64) -> Option<Neighbourhood> {
+        self.0.neighbourhood(point, pixels)
+    }
+}
+
+#[test]
+fn the_shortcuts_pass_over_most_points() {
+    let screen = Screen::new(200.0, 150.0);
+    let front = [1.0, 0.0, 0.0, 0.0, 0.0, 1.0, 0.0, -1.0, 0.0];
+    // 20,000 points an 800th of a pixel apart on screen, running mostly in depth (y), through ten
+    // depth slices: a sub-sample every hundred points, a ball of 25 about it, the rest in depth.
+    let depth: Vec<f64> =
+        (0..20_000).flat_map(|i| [0.1 + f64::from(i) * 1.25e-5, -0.47 + f64::from(i) * 5e-5, 0.2]).collect();
+    for eye in [None, Some(3.5)] {
+        let camera = Counting(Camera::new(front, [0.0; 3], 1.0, 100.0, [100.0, 75.0], eye, 20).unwrap(), 0.into());
+        let mut out = Reduced::new();
+        reduce(&depth, &camera, &screen, &mut out).unwrap();
+        assert!(camera.1.get() < 2_000, "{eye:?}: {} of 20,000 points placed", camera.1.get());
+    }
+    // Beyond the right edge, far: a run passed over in world coordinates.
+    let beyond: Vec<f64> = (0..20_000).flat_map(|i| [10.0 + f64::from(i) * 1e-5, 0.3]).collect();
+    let map = Counting(Affine::flip_y(100.0, 0.0, 75.0), 0.into());
+    let mut out = Reduced::new();
+    reduce(&beyond, &map, &screen, &mut out).unwrap();
+    assert!(map.1.get() < 100, "{} of 20,000 points placed", map.1.get());
+    assert_eq!(out.indices(), [0, 19_999]);
 }
 
 #[test]
