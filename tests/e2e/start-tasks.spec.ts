@@ -100,14 +100,18 @@ test("a 3D link's first picture is drawn in the tasks after its frames, not in t
     w.__inFrame = 0;
     w.__after = 0;
     const inFrame = (): boolean => (window as unknown as { __inAnimationFrame: boolean }).__inAnimationFrame;
-    // A panel's draw sets its canvas's size first (drawPanels): count where that happens.
+    // A panel's first draw sets its canvas's size first (drawPanels): count where that happens.
+    // Only the first: a later one is a redraw for a new size (the side column's readouts, which
+    // come in tasks of their own, can change the panels' width), drawn in a frame as it should be.
+    const sized = new WeakSet<HTMLCanvasElement>();
     const width = Object.getOwnPropertyDescriptor(HTMLCanvasElement.prototype, 'width') as PropertyDescriptor;
     Object.defineProperty(HTMLCanvasElement.prototype, 'width', {
       get(this: HTMLCanvasElement) {
         return width.get?.call(this);
       },
       set(this: HTMLCanvasElement, v: number) {
-        if (this.hasAttribute('data-level')) {
+        if (this.hasAttribute('data-level') && !sized.has(this)) {
+          sized.add(this);
           if (inFrame()) w.__inFrame++;
           else w.__after++;
         }
