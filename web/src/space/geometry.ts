@@ -2,9 +2,16 @@
 // passed in (the wasm core in the page, the same core loaded by hand in tests), so this stays pure.
 
 import { drawingKey, type MaskAt } from '../core/schemes';
-import { type AccuracyRow, accuracySteps, accuracyTable, type CurveLocator, makeCurveLocator } from './accuracy';
+import {
+  type AccuracyRow,
+  accuracySteps,
+  accuracyTable,
+  type CurveLocator,
+  makeCurveLocator,
+  type RefinedLevel,
+} from './accuracy';
 import { curveFunction, sampleControlPoints, sampleDense } from './curves';
-import { curveSpec, MAX_REFINED_POINTS, PAGE_REFINED_POINTS, type SpaceViewState } from './state';
+import { ACCURACY_POINTS, curveSpec, MAX_REFINED_POINTS, PAGE_REFINED_POINTS, type SpaceViewState } from './state';
 
 /** Refines a closed 3D polygon `levels` times; throws with a message the user can read. */
 export type Refine = (coords: Float64Array, levels: number) => Float64Array;
@@ -62,10 +69,7 @@ export function computeGeometry(state: SpaceViewState, makeScheme: SchemeFactory
   const refined = new Map<number, Float64Array>([[0, control]]);
   let schemeName = state.mask ? `your mask (a = ${state.mask.arity})` : `${state.points}-point, a = ${state.arity}`;
   let schemeError: string | null = null;
-  const n = control.length / 3;
-  // Closed curves: n a^l points at level l, with the mask's arity when a mask refines.
-  const arity = state.mask?.arity ?? state.arity;
-  const count = (l: number): number => n * arity ** l;
+  const count = levelCount(state, control);
   let large = state.levels.filter((l) => count(l) > PAGE_REFINED_POINTS && count(l) <= MAX_REFINED_POINTS);
   try {
     const scheme = makeScheme(state.points, state.arity, state.mask ?? null);
@@ -86,25 +90,65 @@ export function computeGeometry(state: SpaceViewState, makeScheme: SchemeFactory
   return { control, refined, large, exact, schemeName, schemeError };
 }
 
-/**
- * The accuracy rows for a geometry: every refined level's distance to the exact curve. Kept apart
- * from computeGeometry because it costs more (tens of milliseconds at level 4): the view defers it
- * while a control point is being dragged.
- */
-export function computeAccuracy(state: SpaceViewState, geometry: SpaceGeometry): AccuracyRow[] {
-  return accuracyTable(
-    locatorFor(state),
-    [...geometry.refined].map(([level, coords]) => ({ level, coords })),
-  );
+/** Points of level `l` of a closed curve: `n a^l`, with the mask's arity when a mask refines. */
+function levelCount(state: SpaceViewState, control: Float64Array): (level: number) => number {
+  const n = control.length / 3;
+  const arity = state.mask?.arity ?? state.arity;
+  return (level) => n * arity ** level;
 }
 
-/** computeAccuracy in steps (see accuracySteps): the view runs it a few milliseconds at a time. */
-export function computeAccuracySteps(
+/** The finest level the accuracy readout reports: the finest shown one of at most ACCURACY_POINTS. */
+function accuracyTop(state: SpaceViewState, geometry: SpaceGeometry): number {
+  const count = levelCount(state, geometry.control);
+  return Math.max(...state.levels.filter((l) => count(l) <= ACCURACY_POINTS), 0);
+}
+
+/**
+ * The polygons the accuracy readout reports: every level from 0 up to the finest shown one of at
+ * most ACCURACY_POINTS points, the page's where it refined them, the others refined here (in one
+ * go, so that the scheme is disposed of even when the readout is abandoned).
+ */
+export function accuracyLevels(
   state: SpaceViewState,
   geometry: SpaceGeometry,
+  makeScheme: SchemeFactory,
+): RefinedLevel[] {
+  const top = accuracyTop(state, geometry);
+  // The page's levels are 0 to the finest it refined, in order (only 0 after a scheme error).
+  const levels = [...geometry.refined].filter(([l]) => l <= top).map(([level, coords]) => ({ level, coords }));
+  if (levels.length > top || geometry.schemeError !== null) return levels;
+  const scheme = makeScheme(state.points, state.arity, state.mask ?? null);
+  try {
+    for (let level = levels.length; level <= top; level++)
+      levels.push({ level, coords: scheme.refine(geometry.control, level) });
+  } finally {
+    scheme.dispose();
+  }
+  return levels;
+}
+
+/**
+ * The accuracy rows for a geometry: every reported level's distance to the exact curve. Kept
+ * apart from computeGeometry because it costs more (tens of milliseconds at level 4): the view
+ * defers it while a control point is being dragged.
+ */
+export function computeAccuracy(
+  state: SpaceViewState,
+  geometry: SpaceGeometry,
+  makeScheme: SchemeFactory,
+): AccuracyRow[] {
+  return accuracyTable(locatorFor(state), accuracyLevels(state, geometry, makeScheme));
+}
+
+/**
+ * computeAccuracy in steps (see accuracySteps): the view runs it a few milliseconds at a time,
+ * the refinement of levels the page did not refine (if any) in a step of its own.
+ */
+export function* computeAccuracySteps(
+  state: SpaceViewState,
+  geometry: SpaceGeometry,
+  makeScheme: SchemeFactory,
 ): Generator<void, AccuracyRow[], void> {
-  return accuracySteps(
-    locatorFor(state),
-    [...geometry.refined].map(([level, coords]) => ({ level, coords })),
-  );
+  if (geometry.schemeError === null && !geometry.refined.has(accuracyTop(state, geometry))) yield;
+  return yield* accuracySteps(locatorFor(state), accuracyLevels(state, geometry, makeScheme));
 }

@@ -272,7 +272,8 @@ class SpaceView implements SpaceViewHandle {
   private refreshAccuracy(): void {
     const key = this.geometryFor;
     // The steps are made when the run starts, for the state of that moment (the key still holds).
-    this.accuracy.show(key, () => computeAccuracySteps(this.state, this.currentGeometry()), this.draggingPoint);
+    const steps = () => computeAccuracySteps(this.state, this.currentGeometry(), this.makeScheme);
+    this.accuracy.show(key, steps, this.draggingPoint);
   }
 
   private projector(canvas: HTMLCanvasElement): Projector {

@@ -44,10 +44,15 @@ export const MAX_ARITY = 1001;
 /** Most vertices the view refines to in one panel: the app's point budget. */
 export const MAX_REFINED_POINTS = POINT_BUDGET;
 /**
- * Panels up to this many vertices are refined on the page (and get the accuracy readout); larger
- * ones in the worker, which sends them reduced to the panel's screen.
+ * Panels up to this many vertices are refined and drawn on the page; larger ones in the worker,
+ * which sends them reduced to the panel's screen. Projecting and slicing the points of a level in
+ * the page's script costs about a microsecond a point, every frame of a drag: panels of 40,000
+ * and 200,000 points drawn on the page held a drag at 19 frames a second (up to 200,000 until the
+ * twelfth session).
  */
-export const PAGE_REFINED_POINTS = 200_000;
+export const PAGE_REFINED_POINTS = 20_000;
+/** Levels up to this many vertices get the accuracy readout (refined for it when it runs). */
+export const ACCURACY_POINTS = 200_000;
 
 /** The schemes the paper uses for each figure. */
 export const PRESET_SCHEMES: Record<CurveKind, { points: number; arity: number }> = {

@@ -13,7 +13,7 @@ import {
   SEARCHES_PER_STEP,
 } from '../../src/space/accuracy';
 import { type CurveSpec, curveFunction, sampleControlPoints, viviani } from '../../src/space/curves';
-import { computeAccuracy, computeGeometry, type SchemeFactory } from '../../src/space/geometry';
+import { accuracyLevels, computeAccuracy, computeGeometry, type SchemeFactory } from '../../src/space/geometry';
 import type { Vec3 } from '../../src/space/projection';
 import { presetState } from '../../src/space/state';
 
@@ -152,9 +152,27 @@ describe('accuracy of real refinement', () => {
     expect(g.schemeName).toMatch(/5-point/);
     expect([...g.refined.keys()]).toEqual([0, 1, 2, 3, 4]);
     expect(g.refined.get(4)!.length / 3).toBe(16 * 81);
-    const rows = computeAccuracy(presetState('baseball'), g);
+    const rows = computeAccuracy(presetState('baseball'), g, wasmFactory);
     expect(rows.map((r) => r.level)).toEqual([0, 1, 2, 3, 4]);
     expect(rows[0].vertexError).toBeLessThan(1e-12);
+  });
+
+  it('levels too large for the page are refined for the readout, up to 200,000 points', () => {
+    // 16 samples, 5-point a = 5: level 5 is 50,000 points, drawn by the worker, not the page.
+    const state = { ...presetState('baseball'), points: 5, arity: 5, levels: [2, 5] };
+    const g = computeGeometry(state, wasmFactory);
+    expect([...g.refined.keys()]).toEqual([0, 1, 2]);
+    expect(g.large).toEqual([5]);
+    const levels = accuracyLevels(state, g, wasmFactory);
+    expect(levels.map((l) => l.coords.length / 3)).toEqual([16, 80, 400, 2000, 10_000, 50_000]);
+    expect(levels[2].coords).toBe(g.refined.get(2)); // the page's, not made again
+    const scheme = new Scheme(5, 5);
+    expect(levels[5].coords).toEqual(scheme.refine(g.control, 3, 5, true));
+    scheme.free();
+    // Past the readout's 200,000 points, the finest level reported is the finest within them.
+    const over = { ...state, levels: [7] }; // 16 * 5^7 = 1,250,000 points
+    const top = accuracyLevels(over, computeGeometry(over, wasmFactory), wasmFactory);
+    expect(top.map((l) => l.level)).toEqual([0]);
   });
 
   it('computeGeometry explains an invalid scheme instead of throwing', () => {
