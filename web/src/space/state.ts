@@ -45,10 +45,10 @@ export const MAX_ARITY = 1001;
 export const MAX_REFINED_POINTS = POINT_BUDGET;
 /**
  * Panels up to this many vertices are refined and drawn on the page; larger ones in the worker,
- * which sends them reduced to the panel's screen. Projecting and slicing the points of a level in
- * the page's script costs about a microsecond a point, every frame of a drag: panels of 40,000
- * and 200,000 points drawn on the page held a drag at 19 frames a second (up to 200,000 until the
- * twelfth session).
+ * which sends them reduced to the panel's screen. On the page a level is refined, projected and
+ * sliced in every frame of a drag: a 40,000-point panel added 2.5 ms to the frame's script, and
+ * panels of 40,000 and 200,000 points held a drag at 19 frames a second with long tasks (the
+ * threshold was 200,000 until the twelfth session).
  */
 export const PAGE_REFINED_POINTS = 20_000;
 /** Levels up to this many vertices get the accuracy readout (refined for it when it runs). */
