@@ -176,11 +176,11 @@ test.describe('3D view: space curves', () => {
       { width: box.width, height: box.height, center: [0, 0, 0], radius: 1 },
     );
     const at = projector.project(viviani(Math.PI / 2, 1));
-    // A move every frame for a second, in the page (Playwright's own moves are too slow to be
-    // every frame), reading the field after each one.
+    // A move every frame for a second (and at least 40 moves), in the page (Playwright's own
+    // moves are too slow to be every frame), reading the field after each one.
     const seen = await canvas.evaluate(
       (el, { x, y, ms }) =>
-        new Promise<{ moves: number; values: string[] }>((resolve) => {
+        new Promise<{ moves: number; values: string[]; elapsed: number }>((resolve) => {
           const field = document.querySelector('[aria-label="point 2 x"]') as HTMLInputElement;
           const box = el.getBoundingClientRect();
           const fire = (type: string, dx: number) =>
@@ -200,9 +200,9 @@ test.describe('3D view: space curves', () => {
           let moves = 0;
           const tick = (t: number) => {
             if (field.value !== values[values.length - 1]) values.push(field.value);
-            if (t - start >= ms) {
+            if (t - start >= ms && moves >= 40) {
               fire('pointerup', moves);
-              resolve({ moves, values });
+              resolve({ moves, values, elapsed: t - start });
               return;
             }
             moves++;
@@ -213,9 +213,9 @@ test.describe('3D view: space curves', () => {
         }),
       { x: at.x, y: at.y, ms: 1000 },
     );
-    expect(seen.moves).toBeGreaterThan(20);
-    // At most one write each LIVE_WRITE_MS (250 ms): about 5 in a second, not one a move...
-    expect(seen.values.length - 1).toBeLessThanOrEqual(6);
+    // At most one write each LIVE_WRITE_MS (250 ms), not one a move...
+    expect(seen.values.length - 1).toBeLessThanOrEqual(Math.floor(seen.elapsed / 250) + 2);
+    expect(seen.values.length - 1).toBeLessThan(seen.moves / 4);
     expect(seen.values.length - 1).toBeGreaterThanOrEqual(2); // ...but it does follow
     // ...and the pointer's release writes where the point ended, which the URL holds too.
     const x = Number(await page.getByLabel('point 2 x').inputValue());
