@@ -18,9 +18,9 @@ export const ROWS_PER_TASK = 64;
 
 /**
  * The shortest time between two writes of the fields while a point is dragged. A new value in a
- * text field makes the browser lay out and repaint the whole scrolling table, hundreds of fields:
- * 7-8 ms of a 16.7 ms frame on the page's main thread when written every frame of a 3D drag
- * (a Chromium trace), which then missed frames. Four writes a second keep the numbers moving.
+ * text field makes the browser lay out the page and repaint the whole scrolling table, hundreds of
+ * fields: 8-12 ms of a 16.7 ms frame on the page's main thread when written every frame of a 3D
+ * drag (Chromium traces), which then missed frames. Four writes a second keep the numbers moving.
  */
 export const LIVE_WRITE_MS = 250;
 
