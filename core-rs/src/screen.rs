@@ -60,7 +60,7 @@ pub trait ScreenMap {
     /// `|x| + |y| + 2 L |point|_1`, which bounds the terms of `a x + b y + e`, say, as
     /// `e = x - a x - b y`.
     fn magnitude(&self, point: &[f64], at: ScreenPoint, lipschitz: f64) -> f64 {
-        at.x.abs() + at.y.abs() + 2.0 * lipschitz * point.iter().map(|c| c.abs()).sum::<f64>()
+        at.x.abs() + at.y.abs() + 2.0 * lipschitz * abs_sum(point)
     }
 
     /// For a map of three coordinates: a neighbourhood of `point` whose points all land within
@@ -125,6 +125,9 @@ pub struct Camera {
     eye: Option<f64>,
     radius: f64,
     layers: u32,
+    /// The longest row of the rotation and the depth row's length, when the rotation is far from
+    /// singular with rows of about one length (what [`ScreenMap::neighbourhood`] needs; made once).
+    rows: Option<(f64, f64)>,
 }
 
 impl Camera {
@@ -151,8 +154,25 @@ impl Camera {
                 detail: format!("needs a positive radius and at least one depth slice, got {radius} and {layers}"),
             });
         }
-        Ok(Camera { rotation, center, scale, origin, eye, radius, layers })
+        Ok(Camera { rotation, center, scale, origin, eye, radius, layers, rows: conditioned_rows(&rotation) })
     }
+}
+
+/// The longest row of `m` and the length of its last one, if `|det m| >= |r0| |r1| |r2| / 2` and
+/// no row is under half the longest (false for NaN).
+fn conditioned_rows(m: &[f64; 9]) -> Option<(f64, f64)> {
+    let norm = |r: &[f64]| r.iter().map(|c| c * c).sum::<f64>().sqrt();
+    let (n0, n1, n2) = (norm(&m[0..3]), norm(&m[3..6]), norm(&m[6..9]));
+    let det =
+        m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6]) + m[2] * (m[3] * m[7] - m[4] * m[6]);
+    let row_max = n0.max(n1).max(n2);
+    let conditioned = det.abs() >= 0.5 * n0 * n1 * n2 && n0.min(n1).min(n2) >= 0.5 * row_max;
+    conditioned.then_some((row_max, n2))
+}
+
+/// `|v|_1`.
+fn abs_sum(v: &[f64]) -> f64 {
+    v.iter().map(|c| c.abs()).sum()
 }
 
 impl ScreenMap for Camera {
@@ -194,8 +214,7 @@ impl ScreenMap for Camera {
 
     /// The default's terms with the scene centre's too (`p - c` is rounded before the rotation).
     fn magnitude(&self, p: &[f64], at: ScreenPoint, lipschitz: f64) -> f64 {
-        let sum = |v: &[f64]| v.iter().map(|c| c.abs()).sum::<f64>();
-        at.x.abs() + at.y.abs() + 2.0 * lipschitz * (sum(p) + sum(&self.center))
+        at.x.abs() + at.y.abs() + 2.0 * lipschitz * (abs_sum(p) + abs_sum(&self.center))
     }
 
     /// With `(u, v, w) = R (p - c)` and `d = p - e`, the offsets `du = r0 . d`, `dv = r1 . d` and
@@ -217,14 +236,8 @@ impl ScreenMap for Camera {
         let m = &self.rotation;
         let (r0, r1, r2) = ([m[0], m[1], m[2]], [m[3], m[4], m[5]], [m[6], m[7], m[8]]);
         let dot = |r: &[f64; 3], q: [f64; 3]| r[0] * q[0] + r[1] * q[1] + r[2] * q[2];
-        let norm = |r: &[f64; 3]| dot(r, *r).sqrt();
-        let det = m[0] * (m[4] * m[8] - m[5] * m[7]) - m[1] * (m[3] * m[8] - m[5] * m[6])
-            + m[2] * (m[3] * m[7] - m[4] * m[6]);
-        let (n0, n1, n2) = (norm(&r0), norm(&r1), norm(&r2));
-        let row_max = n0.max(n1).max(n2);
-        // Rows nearly orthogonal and of nearly one length (false for NaN).
-        let conditioned = det.abs() >= 0.5 * n0 * n1 * n2 && n0.min(n1).min(n2) >= 0.5 * row_max;
-        if !(conditioned && pixels > 0.0 && pixels.is_finite()) {
+        let (row_max, n2) = self.rows?;
+        if !(pixels > 0.0 && pixels.is_finite()) {
             return None;
         }
         let q = [p[0] - self.center[0], p[1] - self.center[1], p[2] - self.center[2]];
@@ -253,8 +266,7 @@ impl ScreenMap for Camera {
         // The map's rounding is a few units in the last place of its terms, the origin and
         // `|s| f (R (p - c))` for the points of the neighbourhood: kept out of the pixels.
         // (`reach / |r2|` is how far the neighbourhood reaches in the world along the depth row.)
-        let sum = |v: &[f64]| v.iter().map(|c| c.abs()).sum::<f64>();
-        let extent = sum(p) + sum(&self.center) + 3.0 * reach / n2;
+        let extent = abs_sum(p) + abs_sum(&self.center) + 3.0 * reach / n2;
         let terms = self.origin[0].abs() + self.origin[1].abs() + scale * f_max * row_max * extent;
         let radius = (pixels - 1e-12 * terms) / (scale * f_max);
         (radius > 0.0 && radius.is_finite() && reach > 0.0).then_some(Neighbourhood {
