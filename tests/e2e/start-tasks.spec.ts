@@ -57,6 +57,30 @@ test('a 3D link draws its first picture a panel a task, the control polygon firs
   expect(errors).toEqual([]);
 });
 
+for (const width of [1280, 1700]) {
+  test(`at ${width} px the 3D panels keep their size whatever the side column holds`, async ({ page }) => {
+    // The side column took its content's width: a readout filled in after the first picture (a
+    // wider number) moved it below the panels, which grew and were drawn a second time.
+    await page.setViewportSize({ width, height: 900 });
+    await page.goto('./?view=3d&curve=viviani');
+    await expect(page.getByTestId('refined-curve')).toHaveAttribute('data-point-count', '648');
+    const sizes = () =>
+      page.evaluate(() =>
+        ['.space-panels', '.space-side', 'canvas[data-level]'].map((s) => document.querySelector(s)?.clientWidth),
+      );
+    const before = await sizes();
+    await page.evaluate(() => {
+      const wide = document.createElement('p');
+      wide.textContent = '-1.2345678901234567e-300'.repeat(20);
+      wide.style.whiteSpace = 'nowrap';
+      document.querySelector('.space-side')?.prepend(wide);
+    });
+    // Two frames: a layout, and a redraw the layout would have asked for.
+    await page.evaluate(() => new Promise((done) => requestAnimationFrame(() => requestAnimationFrame(done))));
+    expect(await sizes()).toEqual(before);
+  });
+}
+
 test("a 3D link reads its canvases' sizes only in animation frames, never in the task that builds the view", async ({
   page,
 }) => {
