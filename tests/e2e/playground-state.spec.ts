@@ -1,4 +1,5 @@
 // The 2D playground: presets, scheme controls, URL state, import, and hostile input.
+import { readFile } from 'node:fs/promises';
 import { expect, type Page, test } from '@playwright/test';
 import { clickWorld, controlPoints, open, SQUARE, urlHas } from './playground.helpers';
 
@@ -124,6 +125,27 @@ test('levels over the point budget are refused with a notice; the picture stays'
   await page.getByTestId('scheme-levels').fill('14');
   await expect(page.getByTestId('notice').filter({ hasText: 'budget' })).toContainText('Still showing level 3');
   await expect(page.getByTestId('refined-curve')).toHaveAttribute('data-point-count', '108');
+});
+
+test('a comparison that more levels take over the budget is left out, said so, and the SVG still saves', async ({
+  page,
+}) => {
+  // The 7-ary comparison at level 8 makes 4 * 7^8 points, the ternary scheme drawn 4 * 3^8.
+  const errors = await open(page, `pts=3&a=3&lv=1&cmp=3,7&${SQUARE}`);
+  const left = page.getByTestId('notice').filter({ hasText: 'comparison is not drawn' });
+  await expect(left).toHaveCount(0);
+  await page.getByTestId('scheme-levels').fill('8');
+  await expect(page.getByTestId('refined-curve')).toHaveAttribute('data-point-count', '26244');
+  await expect(left).toContainText('Level 8 would make 23,059,204 points');
+  const [file] = await Promise.all([page.waitForEvent('download'), page.getByTestId('export-svg').click()]);
+  const svg = await readFile(await file.path(), 'utf8');
+  expect(svg).toContain('data-point-count="26244"');
+  expect(svg).not.toContain('class="compare"');
+  await expect(page.getByTestId('notice').filter({ hasText: 'Nothing exported' })).toHaveCount(0);
+  await page.getByTestId('scheme-levels').fill('2');
+  await expect(left).toHaveCount(0);
+  await urlHas(page, 'cmp', '3,7');
+  expect(errors).toEqual([]);
 });
 
 test('URL round trip: load a URL, edit, reload, same state', async ({ page }) => {

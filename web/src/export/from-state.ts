@@ -5,6 +5,7 @@ import { flatten, pushLevels } from '../core/levels';
 import { fig3Overlay, fig3Points } from '../draw/fig3';
 import { drawnBounds, fitBox } from '../draw/fit';
 import { sampleControlPoints } from '../space';
+import { comparisonProblem } from '../state/actions';
 import { type AppState, drawnArity, drawnMask, type MaskAtValue, refinable, type Shape } from '../state/state';
 import type { PointSet } from './points';
 import type { Scene2d } from './scene2d';
@@ -60,13 +61,15 @@ export function scene2dFromState(
   const scheme = drawnScheme(s, schemeOf, maskOf);
   const shapes = refineShapes(s.shapes, scheme, s.levels, s.closed);
   let compare: Float64Array[] | null = null;
-  if (s.compare.kind === 'scheme') {
+  // Left out as the picture leaves it out (over the budget), not refused: the export is what is shown.
+  const fits = comparisonProblem(s) === null;
+  if (s.compare.kind === 'scheme' && fits) {
     const other = schemeOf(s.compare.points, s.compare.arity);
     compare = refineShapes(s.shapes, other, s.levels, s.closed)
       .map((x) => x[s.levels])
       .filter((x): x is Float64Array => !!x);
   }
-  if (s.compare.kind === 'mask' && s.userMask && maskOf) {
+  if (s.compare.kind === 'mask' && s.userMask && maskOf && fits) {
     compare = refineShapes(s.shapes, maskOf({ ...s.userMask, value: s.paramValue }), s.levels, s.closed)
       .map((x) => x[s.levels])
       .filter((x): x is Float64Array => !!x);

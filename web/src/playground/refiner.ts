@@ -9,16 +9,8 @@ import type { RefineService } from '../core/refine-client';
 import { sharedClient } from '../core/refine-pool';
 import type { Display2d, LevelData } from '../core/refine-protocol';
 import { drawingKey, drawingSchemeOf, type MaskAt } from '../core/schemes';
-import {
-  type AppState,
-  drawnArity,
-  drawnMask,
-  POINT_BUDGET,
-  refinable,
-  refinedCount,
-  type Shape,
-  totalCount,
-} from '../state/state';
+import { comparisonProblem } from '../state/actions';
+import { type AppState, drawnArity, drawnMask, refinable, refinedCount, type Shape } from '../state/state';
 import { displayFor, displayKey, type ViewDisplay } from './view-display';
 
 /** A level as the 2D view holds it: all its points, or (from the worker) the ones its screen shows. */
@@ -375,7 +367,8 @@ export function refinePicture(refiner: Refiner, s: AppState, view: ViewDisplay |
   const all = refiner.all(s.shapes, s.points, drawnArity(s), levels, s.closed, 'main', view, drawnMask(s));
   const error = all.map((x) => x.error).find((x) => x !== null) ?? undefined;
   let compare: Level[] | null = null;
-  if (s.compare.kind === 'scheme' && totalCount(s.shapes, s.compare.arity, levels, s.closed) <= POINT_BUDGET) {
+  const fits = comparisonProblem(s) === null;
+  if (s.compare.kind === 'scheme' && fits) {
     const c = s.compare;
     compare = refiner
       .all(s.shapes, c.points, c.arity, levels, s.closed, 'compare', view)
@@ -383,7 +376,7 @@ export function refinePicture(refiner: Refiner, s: AppState, view: ViewDisplay |
       .filter((x): x is Level => !!x && x.coords.length > 0);
   }
   const m = s.userMask;
-  if (s.compare.kind === 'mask' && m && totalCount(s.shapes, m.arity, levels, s.closed) <= POINT_BUDGET) {
+  if (s.compare.kind === 'mask' && m && fits) {
     compare = refiner
       .all(s.shapes, s.points, m.arity, levels, s.closed, 'compare', view, { ...m, value: s.paramValue })
       .map((x) => x.levels[levels])

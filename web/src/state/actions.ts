@@ -33,6 +33,20 @@ export function budgetProblem(shapes: readonly Shape[], arity: number, levels: n
   );
 }
 
+/**
+ * Why the comparison overlay is left out of the picture and of the exports, or null. It is checked
+ * when chosen ({@link Actions.setCompare}), but more levels, points or a closed polygon, which the
+ * drawn scheme fits, can take a comparison of a larger arity over the budget: the picture is then
+ * drawn without it, and says so, rather than refused.
+ */
+export function comparisonProblem(s: AppState): Refusal {
+  const arity =
+    s.compare.kind === 'scheme' ? s.compare.arity : s.compare.kind === 'mask' ? (s.userMask?.arity ?? null) : null;
+  if (arity === null) return null;
+  const budget = budgetProblem(s.shapes, arity, s.levels, s.closed);
+  return budget && `The comparison is not drawn. ${budget}`;
+}
+
 export class Actions {
   constructor(readonly store: Store) {}
 

@@ -22,6 +22,7 @@ import { objPolyline } from '../../src/export/obj';
 import { pointsCsv, pointsJson } from '../../src/export/points';
 import { viewForBox } from '../../src/export/scene2d';
 import { buildSvg, xmlEscape } from '../../src/export/svg';
+import { comparisonProblem } from '../../src/state/actions';
 import { type AppState, DEFAULT_STATE } from '../../src/state/state';
 
 beforeAll(() => {
@@ -194,6 +195,22 @@ describe('SVG', () => {
     expect(svg).toContain('λ′₂</text>');
     expect((svg.match(/class="f3-arrow"/g) ?? []).length).toBe(2); // the two ninth-steps' arrowheads
     expect((svg.match(/class="f3-new"/g) ?? []).length).toBe(2);
+  });
+  it('a comparison over the budget is left out, as the picture leaves it out, and the reason named', () => {
+    // 20 closed points: the 7-ary comparison at level 7 makes 20 * 7^7 points, the drawn ternary
+    // scheme 20 * 3^7. The export refused the whole file ("refusing to make 16470860 points").
+    const over: AppState = { ...DEFAULT_STATE, levels: 7, compare: { kind: 'scheme', points: 3, arity: 7 } };
+    expect(comparisonProblem(over)).toBe(
+      'The comparison is not drawn. Level 7 would make 16,470,860 points, over the budget of 10,000,000: choose ' +
+        'fewer levels, a smaller arity or fewer points.',
+    );
+    const scene = scene2dFromState(over, { width: 800, height: 600 }, schemeOf);
+    expect(scene.compare).toBeNull();
+    expect(buildSvg(scene)).toMatch(/data-level="7" data-point-count="43740"/);
+    const fits: AppState = { ...over, compare: { kind: 'scheme', points: 3, arity: 5 } };
+    expect(comparisonProblem(fits)).toBeNull();
+    const compared = scene2dFromState(fits, { width: 800, height: 600 }, schemeOf).compare ?? [];
+    expect(compared.reduce((n, c) => n + c.length / 2, 0)).toBe(20 * 5 ** 7);
   });
   it('escapes text', () => {
     expect(xmlEscape('<a & "b">')).toBe('&lt;a &amp; &quot;b&quot;&gt;');

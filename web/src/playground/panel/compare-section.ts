@@ -1,6 +1,7 @@
 // Compare: overlay d3's Catmull-Rom, a second scheme of the family or the typed mask on the refined curve.
 
 import { COMPARE_STYLE } from '../../draw/styles';
+import { comparisonProblem } from '../../state/actions';
 import { type AppState, type Compare, MAX_ARITY, MIN_ARITY } from '../../state/state';
 import { h, NoticeSlot, setProp } from '../../ui/dom';
 import type { PlaneActions } from '../plane-actions';
@@ -9,6 +10,8 @@ import { pointsSelect, type Section, section, swatch } from './parts';
 export class CompareSection implements Section {
   readonly el: HTMLElement;
   readonly notice: NoticeSlot;
+  /** Why the chosen comparison is not drawn now (see comparisonProblem), apart from a refused choice. */
+  private readonly left: NoticeSlot;
   private readonly kind = h('select', { 'data-testid': 'compare-kind', 'aria-label': 'Compare with' });
   private readonly points = pointsSelect('compare-points', 'Points N of the second scheme');
   private readonly arity = h('input', {
@@ -37,6 +40,7 @@ export class CompareSection implements Section {
     const overlay = h('label', { class: 'row' }, h('span', { text: 'Overlay ' }), this.kind, swatch(COMPARE_STYLE));
     this.el = section('Compare', overlay, this.row);
     this.notice = new NoticeSlot(this.el);
+    this.left = new NoticeSlot(this.el, 'info');
     this.kind.addEventListener('change', () => this.onChange());
     this.points.addEventListener('change', () => this.onChange());
     this.arity.addEventListener('input', () => this.arity.value !== '' && this.onChange());
@@ -62,5 +66,6 @@ export class CompareSection implements Section {
       if (document.activeElement !== this.arity) this.arity.value = String(s.compare.arity);
     }
     setProp(this.kind, 'disabled', s.lock.includes('compare'));
+    this.left.set(s.view === '2d' ? comparisonProblem(s) : null);
   }
 }
