@@ -20,7 +20,7 @@ export function toCsv(coords: ArrayLike<number>, dim: number): string {
   for (let i = 0; i < coords.length; i += dim) {
     lines.push(Array.from({ length: dim }, (_, d) => coords[i + d]).join(','));
   }
-  return lines.join('\n') + '\n';
+  return `${lines.join('\n')}\n`;
 }
 
 /** The CLI's CSV output as one flat list of numbers. */
