@@ -91,6 +91,31 @@ test('the slider and the typed value move the parameter; the curve and the analy
   expect(errors).toEqual([]);
 });
 
+test('a tension of 1e300: no lower bound, said so; the refusal goes with it; the fitted view reloads', async ({
+  page,
+}) => {
+  // Its analysis has no finite lower Hölder bound (null in the JSON), which threw in the panel and
+  // left the previous value's rows or "Computing…"; level 1 reaches 4e300, which the fit wrote
+  // into the link's view box, beyond what a link may hold.
+  const errors = watch(page);
+  await page.goto(`./?view=2d&lv=4&closed=1&${SQUARE}&${TENSION}&src=mask&pv=1e300`);
+  const panel = page.getByTestId('smoothness');
+  await expect(panel.locator('[data-fact="holder"]')).toHaveText(/^≤ .* \(no finite lower bound\)$/);
+  await expect(panel.locator('[data-fact="tightness"]')).toContainText('not finite');
+  const refusal = page.getByTestId('notice').filter({ hasText: 'The core refused' });
+  await expect(refusal).toContainText("the mask's weights are too large");
+  const box = (param(page, 'vb') ?? '').split(',').map(Number);
+  expect(box.length === 4 && box.every((x) => Math.abs(x) <= 1e12)).toBe(true);
+  await page.getByTestId('param-value').fill('1/16');
+  await page.getByTestId('param-value').press('Enter');
+  await expect(panel.getByTestId('smoothness-class')).toHaveAttribute('data-class', /^C\^1/);
+  await expect(refusal).toHaveCount(0);
+  await expect(refined(page)).toHaveAttribute('data-point-count', String(4 * 2 ** 4));
+  await page.reload();
+  await expect(page.getByTestId('notice')).toHaveCount(0);
+  expect(errors).toEqual([]);
+});
+
 async function runSweep(page: Page, count: number): Promise<void> {
   const sweep = page.getByTestId('sweep');
   await expect(sweep).toBeVisible();

@@ -284,13 +284,7 @@ impl Refiner {
         if log_bound < (f64::MAX / 4.0).ln() {
             Ok(())
         } else {
-            Err(Error::OutOfRange {
-                what: "coordinates",
-                detail: format!(
-                    "|x| up to {largest:e} could overflow after {levels} levels (each level can grow them by \
-                     {growth:.3}); scale the points down"
-                ),
-            })
+            Err(Error::OutOfRange { what: "coordinates", detail: overflow_detail(largest, levels, growth) })
         }
     }
 
@@ -364,6 +358,20 @@ impl Refiner {
         let start = workspace.start;
         Ok(&workspace.buffers[0][start..start + count * dim])
     }
+}
+
+/// Why `levels` levels of points up to `largest` could overflow, each level growing them by up to
+/// `growth` (the Lebesgue constant): a growth of thousands or more (a tension of 1e300, a weight
+/// of 1e400) comes from the mask, and scaling the points down would only postpone it.
+fn overflow_detail(largest: f64, levels: u32, growth: f64) -> String {
+    let by = match growth {
+        g if !g.is_finite() => "more than a double can hold".to_string(),
+        g if g < 1e4 => format!("{g:.3}"),
+        g => format!("{g:.3e}"),
+    };
+    let advice =
+        if growth < 1e3 { "scale the points down" } else { "the mask's weights are too large: use smaller ones" };
+    format!("|x| up to {largest:.3e} could overflow after {levels} levels (each level can grow them by {by}); {advice}")
 }
 
 /// Refuses fewer points than `topology` needs.

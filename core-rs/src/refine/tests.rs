@@ -146,7 +146,14 @@ fn huge_coordinates_are_refused_not_overflowed() {
     assert!(r.refine_closed(&big, 2, 3).unwrap().iter().all(|v| v.is_finite()));
     let huge: Vec<f64> = SQUARE.iter().map(|x| x * 1.7e308).collect();
     let e = r.refine_closed(&huge, 2, 3).unwrap_err();
-    assert!(e.to_string().contains("overflow"), "{e}");
+    assert!(e.to_string().contains("overflow") && e.to_string().contains("scale the points down"), "{e}");
+    // A mask that grows the points by 1e300 a level is named as the cause, in a short message (its
+    // growth was printed as a 300-digit integer).
+    let big = num_bigint::BigInt::from(10).pow(300);
+    let wild = Mask::new(2, -1, vec![big.clone().into(), num_bigint::BigInt::from(2).into(), (-big).into()]).unwrap();
+    let e = Refiner::from_mask(&wild).refine_closed(&SQUARE, 2, 2).unwrap_err().to_string();
+    assert!(e.contains("grow them by 2.000e300") && e.contains("the mask's weights are too large"), "{e}");
+    assert!(e.len() < 200, "{e}");
     // Open N = 11 ends extrapolate: large but finite inputs give finite outputs or an error.
     let r = refiner(11, 5);
     let pts: Vec<f64> = (0..12).map(|i| if i % 2 == 0 { 1e305 } else { -1e305 }).collect();

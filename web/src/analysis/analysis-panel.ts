@@ -56,6 +56,23 @@ function analysisBody(a: Analysis): HTMLElement[] {
   return [head, ...snapped, factsList(a), note];
 }
 
+/**
+ * The analysis and its rows, or a notice in their place: a result the panel cannot show (a core
+ * whose JSON this page does not expect) must not leave the previous scheme's rows, or "Computing…",
+ * under the new title.
+ */
+function shownAnalysis(
+  json: string,
+): { ok: true; a: Analysis; body: HTMLElement[] } | { ok: false; notice: HTMLElement } {
+  try {
+    const a = readAnalysis(json);
+    return { ok: true, a, body: analysisBody(a) };
+  } catch (e) {
+    const why = e instanceof Error ? e.message : String(e);
+    return { ok: false, notice: h('p', { class: 'notice error', text: `The analysis could not be shown: ${why}` }) };
+  }
+}
+
 /** What snapping the typed decimals imposed, and the largest change it made. */
 function snapText(sn: NonNullable<Analysis['snapped']>): string {
   const rules = sn.sum_rules === 1 ? '1 sum rule' : `${sn.sum_rules} sum rules`;
@@ -199,12 +216,18 @@ export class AnalysisPanel {
       this.schemeBody.replaceChildren(h('p', { class: 'notice error', text: `No analysis: ${o.message}` }));
       return;
     }
-    const a = readAnalysis(o.json);
+    const shown = shownAnalysis(o.json);
+    if (!shown.ok) {
+      this.scheme.dataset.state = 'error';
+      this.schemeBody.replaceChildren(shown.notice);
+      return;
+    }
+    const { a, body } = shown;
     this.scheme.dataset.state = 'ready';
     this.scheme.dataset.class = a.class ?? '';
     if (a.name && this.scheme.dataset.source !== 'mask')
       this.schemeTitle.textContent = `${a.name} scheme (N = ${a.points}, a = ${a.arity})`;
-    this.schemeBody.replaceChildren(...analysisBody(a));
+    this.schemeBody.replaceChildren(...body);
   }
 
   // ---- the editor ----------------------------------------------------------------------------------
@@ -296,14 +319,20 @@ export class AnalysisPanel {
         this.notice.set(`This mask was not analysed: ${o.message}.`);
         return;
       }
-      const a = readAnalysis(o.json);
+      const shown = shownAnalysis(o.json);
       this.result.hidden = false;
+      if (!shown.ok) {
+        this.result.dataset.state = 'error';
+        this.result.replaceChildren(shown.notice);
+        return;
+      }
+      const a = shown.a;
       this.result.dataset.state = 'ready';
       this.result.dataset.class = a.class ?? '';
       const plot = this.maskPlot(m, s.paramValue, s.levels);
       this.result.replaceChildren(
         h('h3', { text: `Your mask (a = ${a.arity}, p${subscript(a.first)} … p${subscript(a.last)})` }),
-        ...analysisBody(a),
+        ...shown.body,
         plot,
       );
     });

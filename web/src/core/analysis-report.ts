@@ -10,16 +10,20 @@ export interface Analysis {
   readonly coefficients: readonly string[];
   readonly interpolatory: boolean;
   readonly sum_rules: number;
-  readonly generation: number;
-  readonly reproduction: number;
+  /** Null without a sum rule (not even constants are generated). */
+  readonly generation: number | null;
+  /** Null when not even constants are reproduced. */
+  readonly reproduction: number | null;
   readonly support: readonly [string, string];
   readonly support_values: readonly [number, number];
   readonly symmetric: boolean;
   readonly centre: string | null;
+  // The core writes a bound that is not finite (a joint spectral radius bound that overflowed, as
+  // for the tension scheme at w = 1e300) as null, and then `tightness` too.
   readonly holder: {
-    readonly lower: number;
-    readonly upper: number;
-    readonly tightness: number;
+    readonly lower: number | null;
+    readonly upper: number | null;
+    readonly tightness: number | null;
     readonly upper_exact: string | null;
   } | null;
   readonly sobolev: number | null;
@@ -73,8 +77,11 @@ export function estimate(x: number): string {
 }
 
 export function holderText(h: NonNullable<Analysis['holder']>): string {
-  const upper = h.upper_exact ?? bound(h.upper, 'up');
-  const lower = h.upper_exact !== null && h.tightness === 0 ? h.upper_exact : bound(h.lower, 'down');
+  const upper = h.upper_exact ?? (h.upper === null ? null : bound(h.upper, 'up'));
+  const lower =
+    h.upper_exact !== null && h.tightness === 0 ? h.upper_exact : h.lower === null ? null : bound(h.lower, 'down');
+  if (upper === null) return lower === null ? 'no finite bounds' : `≥ ${lower} (no finite upper bound)`;
+  if (lower === null) return `≤ ${upper} (no finite lower bound)`;
   return lower === upper ? `${upper} (exact)` : `[${lower}, ${upper}]`;
 }
 
@@ -84,6 +91,7 @@ export function tightnessText(h: NonNullable<Analysis['holder']>, stoppedAfterMs
     stoppedAfterMs === undefined
       ? ''
       : `; not tight: the analysis stopped after its ${stoppedAfterMs / 1000} s budget (the bounds still hold)`;
+  if (h.tightness === null) return `a bound is not finite (the computation overflowed)${stopped}`;
   return (
     `upper − lower = ` +
     `${h.tightness.toExponential(1)}${h.upper_exact ? `; the upper bound ${h.upper_exact} is exact` : ''}${stopped}`
@@ -100,13 +108,14 @@ export function analysisFacts(a: Analysis): Fact[] {
   const facts: Fact[] = [];
   facts.push({ key: 'class', label: 'Smoothness class', value: a.class ?? 'not determined', title: classTitle(a) });
   if (a.holder) {
+    const tightness = tightnessText(a.holder, stoppedAfter(a));
     facts.push({
       key: 'holder',
       label: 'Hölder exponent',
       value: holderText(a.holder),
-      title: `lower ${a.holder.lower}, upper ${a.holder.upper}; ${tightnessText(a.holder, stoppedAfter(a))}`,
+      title: `lower ${a.holder.lower ?? '−∞'}, upper ${a.holder.upper ?? '∞'}; ${tightness}`,
     });
-    facts.push({ key: 'tightness', label: 'Bounds', value: tightnessText(a.holder, stoppedAfter(a)) });
+    facts.push({ key: 'tightness', label: 'Bounds', value: tightness });
   }
   if (a.sobolev !== null)
     facts.push({
@@ -122,8 +131,9 @@ export function analysisFacts(a: Analysis): Fact[] {
     value: String(a.sum_rules),
     title: `the symbol has the factor ((1 - z^a)/(1 - z))^${a.sum_rules}`,
   });
-  facts.push({ key: 'generation', label: 'Generates polynomials of degree', value: `≤ ${a.generation}` });
-  facts.push({ key: 'reproduction', label: 'Reproduces polynomials of degree', value: `≤ ${a.reproduction}` });
+  const degree = (d: number | null): string => (d === null ? 'none (not even constants)' : `≤ ${d}`);
+  facts.push({ key: 'generation', label: 'Generates polynomials of degree', value: degree(a.generation) });
+  facts.push({ key: 'reproduction', label: 'Reproduces polynomials of degree', value: degree(a.reproduction) });
   facts.push({ key: 'support', label: 'Support of φ', value: `[${a.support[0]}, ${a.support[1]}]` });
   facts.push({
     key: 'symmetric',

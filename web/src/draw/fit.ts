@@ -1,13 +1,16 @@
 // Fitting the 2D view: the world box that shows a set of points with a margin, and the screen
 // transform that shows a box centred in a picture. The playground and the exports both use these.
 
-import type { ViewBox } from '../state/plane';
+import { MAX_VIEW, type ViewBox } from '../state/plane';
 import { roundTo } from '../ui/format';
 import { toWorld, type View } from './plane';
 
 /** A box around `bounds` ([x0, y0, x1, y1], or null for nothing) with a 12% margin, rounded. */
 export function fitBox(bounds: ViewBox | null): ViewBox {
-  let [x0, y0, x1, y1] = bounds ?? [-1, -1, 1, 1];
+  // A box a link can hold (see viewBoxProblem): a scheme that blows the points up (a tension of
+  // 1e300) is fitted to its middle, within half the limit so that the padding stays inside it.
+  const limit = (x: number): number => Math.min(Math.max(x, -MAX_VIEW / 2), MAX_VIEW / 2);
+  let [x0, y0, x1, y1] = (bounds ?? [-1, -1, 1, 1]).map(limit);
   // At least a millionth of the coordinates' size: a narrower box could not be told apart from its
   // edges in floating point (see viewBoxProblem).
   const size = Math.max(Math.abs(x0), Math.abs(y0), Math.abs(x1), Math.abs(y1));

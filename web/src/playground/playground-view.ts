@@ -331,7 +331,7 @@ export class Playground {
     const picture = refinePicture(this.refiner, s, { ...view, width, height });
     this.levelData = picture.levelData;
     drawCurvesOn(this.stage, s, picture, this.dragging);
-    if (picture.error) this.showEdit(`The core refused: ${picture.error}`);
+    this.editNotice.follow(picture.error ? `The core refused: ${picture.error}` : null);
   }
 
   /** The SVG layer: control points, the hovered stencil, the Fig. 3 construction. */

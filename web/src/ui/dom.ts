@@ -45,6 +45,8 @@ export function setProp<T extends object, K extends keyof T>(el: T, key: K, valu
 export class NoticeSlot {
   readonly el: HTMLElement;
   private current: string | null = null;
+  /** The condition last given to follow(). */
+  private followed: string | null = null;
 
   constructor(
     parent: HTMLElement,
@@ -55,6 +57,8 @@ export class NoticeSlot {
   }
 
   set(message: string | null): void {
+    // Cleared, the slot shows a condition that still stands again at the next follow().
+    if (message === null) this.followed = null;
     if (message === this.current) return;
     this.current = message;
     this.el.replaceChildren();
@@ -70,6 +74,18 @@ export class NoticeSlot {
 
   get message(): string | null {
     return this.current;
+  }
+
+  /**
+   * A standing condition's message (a refusal that lasts while the state does), checked on every
+   * draw: shown when it starts or changes, taken down when it ends unless another message (an
+   * edit's) has replaced it meanwhile.
+   */
+  follow(condition: string | null): void {
+    if (condition === this.followed) return;
+    if (condition !== null) this.set(condition);
+    else if (this.current === this.followed) this.set(null);
+    this.followed = condition;
   }
 }
 

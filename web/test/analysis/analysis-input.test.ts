@@ -149,6 +149,23 @@ describe('the analysis as facts', () => {
     expect(holderText(BINARY_4.holder!)).toBe('[1.9999, 2]');
     expect(holderText({ lower: 1, upper: 1, tightness: 0, upper_exact: '1' })).toBe('1 (exact)');
   });
+  it('writes a bound that is not finite (null in the JSON) as missing, never as "null"', () => {
+    // The tension scheme at w = 1e300: the core finds only the upper bound; a mask with no sum rule
+    // generates no polynomial at all.
+    const wild: Analysis = {
+      ...BINARY_4,
+      holder: { lower: null, upper: 2, tightness: null, upper_exact: null },
+      generation: null,
+      reproduction: null,
+    };
+    const facts = Object.fromEntries(analysisFacts(wild).map((f) => [f.key, f]));
+    expect(facts.holder.value).toBe('≤ 2 (no finite lower bound)');
+    expect(facts.holder.title).toMatch(/^lower −∞, upper 2;/);
+    expect(facts.tightness.value).toBe('a bound is not finite (the computation overflowed)');
+    expect(facts.generation.value).toBe('none (not even constants)');
+    expect(facts.reproduction.value).toBe('none (not even constants)');
+    expect(JSON.stringify(analysisFacts(wild))).not.toMatch(/null|NaN|undefined/);
+  });
   it('lists the facts in order with the class first', () => {
     const f = analysisFacts(BINARY_4);
     expect(f.map((x) => x.key)).toEqual([
