@@ -162,6 +162,11 @@ pub fn smoothness_with_budget(mask: &Mask, budget: JsrBudget) -> Result<Smoothne
             ),
         });
     }
+    // First, and in a share of the time: usually microseconds, but a long mask of high arity sums
+    // many exact products.
+    let sobolev_time = budget.deadline.share(0.2);
+    let sobolev = sobolev_exponent_of(&q, a, k, &sobolev_time);
+    let sobolev_cut = sobolev.is_none() && sobolev_time.passed();
     let full = restricted_matrices(&q, a);
     // Without the restriction (out of time) the radius of the whole space still bounds the
     // restricted one from above, so the lower Hölder bound holds; products of the whole space
@@ -171,7 +176,7 @@ pub fn smoothness_with_budget(mask: &Mask, budget: JsrBudget) -> Result<Smoothne
     let mats = restriction.as_deref().unwrap_or(&full);
     let dimension = mats[0].dim();
     let jsr = jsr_bounds(mats, Some(a), budget, restricted.then_some(full.as_slice()));
-    let stopped_early = jsr.stopped_early || !restricted;
+    let stopped_early = jsr.stopped_early || !restricted || sobolev_cut;
     let ln_a = f64::from(a).ln();
     let lower = -jsr.upper.ln() / ln_a - LOG_MARGIN;
     let (upper, upper_exact) = match jsr.witness.exact_power {
@@ -203,7 +208,7 @@ pub fn smoothness_with_budget(mask: &Mask, budget: JsrBudget) -> Result<Smoothne
         dimension,
         holder: HolderBounds { lower, upper, upper_exact },
         jsr,
-        sobolev: sobolev_exponent_of(&q, a, k),
+        sobolev,
         continuity,
         not_continuity,
         stable,
@@ -300,6 +305,31 @@ mod tests {
         assert_eq!(s.not_continuity, Some(3));
         assert!((s.sobolev.unwrap() - 3.5).abs() < 1e-12);
         assert!(!s.stable, "B-splines are not interpolatory: the upper bound assumes stability");
+    }
+
+    #[test]
+    fn a_long_mask_of_high_arity_keeps_to_its_deadline() {
+        // p = (1 + z + .. + z^1000) q, q positive (one sum rule): 4,000 coefficients at a = 1001.
+        // Its Sobolev step summed every autocorrelation coefficient exactly, 16 million rational
+        // products, whatever the deadline.
+        let a = 1001;
+        let q: Vec<i64> = (0..3000).map(|i| 1 + i % 7).collect();
+        let total: i64 = q.iter().sum();
+        let mut p = vec![0i64; q.len() + a - 1];
+        for (i, x) in q.iter().enumerate() {
+            for j in 0..a {
+                p[i + j] += x;
+            }
+        }
+        let p = p.into_iter().map(|x| BigRational::new(x.into(), total.into())).collect();
+        let m = Mask::new(a as u32, 0, p).unwrap();
+        let start = std::time::Instant::now();
+        let s = smoothness_within(&m, Deadline::after_ms(300)).unwrap();
+        assert!(start.elapsed().as_secs_f64() < 3.0, "{:?}", start.elapsed());
+        assert!(s.sobolev.is_some() || s.stopped_early, "{s:?}");
+        // With time, the value: phi is the box of [0, 1] smoothed by q, so s >= 1/2.
+        let s = smoothness_within(&m, Deadline::after_ms(20_000)).unwrap();
+        assert!(s.sobolev.is_some_and(|x| x >= 0.5), "{:?}", s.sobolev);
     }
 
     #[test]

@@ -11,6 +11,7 @@
 // Index loops mirror the matrix formulas; `!(x > 0.0)` deliberately also rejects NaN.
 #![allow(clippy::neg_cmp_op_on_partial_ord)]
 
+use super::budget::Deadline;
 use super::difference::difference_mask;
 use super::linalg::Mat;
 use crate::mask::Mask;
@@ -29,10 +30,16 @@ pub fn sobolev_exponent(mask: &Mask) -> Option<f64> {
         return None;
     }
     let q = difference_mask(mask, k).ok()?;
-    sobolev_exponent_of(&q, mask.arity(), k)
+    sobolev_exponent_of(&q, mask.arity(), k, &Deadline::never())
 }
 
-pub(super) fn sobolev_exponent_of(q: &[BigRational], arity: u32, k: u32) -> Option<f64> {
+/// [`sobolev_exponent`] of the reduced mask `q` (`k` differences taken), or `None` when the
+/// deadline passes first.
+///
+/// Only the `c_n` the matrix reads are summed: `n = a l - m` for `|l|, |m| <= ceil(M / (a - 1))`,
+/// about `(2 M / (a - 1))^2` of the `2 M + 1`, each exactly (a mask of 6,000 coefficients at
+/// `a = 1001` summed all of them, 36 million rational products, in 35 s past its deadline).
+pub(super) fn sobolev_exponent_of(q: &[BigRational], arity: u32, k: u32, deadline: &Deadline) -> Option<f64> {
     let a = arity as usize;
     let m = q.len() - 1;
     let half = m.div_ceil(a - 1);
@@ -40,13 +47,24 @@ pub(super) fn sobolev_exponent_of(q: &[BigRational], arity: u32, k: u32) -> Opti
     if side > MAX_SOBOLEV_DIMENSION {
         return None;
     }
-    // m_0 = a^(k-1) q; c_n = sum_j m0_j m0_{j+n}, n = -M..M (index n + M).
+    // m_0 = a^(k-1) q; c_n = sum_j m0_j m0_{j+n} = c_{-n} (index n + M).
     let scale = BigRational::from_integer(BigInt::from(arity).pow(k - 1));
     let m0: Vec<BigRational> = q.iter().map(|x| x * &scale).collect();
     let mut c = vec![BigRational::zero(); 2 * m + 1];
-    for (i, x) in m0.iter().enumerate() {
-        for (j, y) in m0.iter().enumerate() {
-            c[j + m - i] += x * y;
+    let mut summed = vec![false; m + 1];
+    for li in 0..side as i64 {
+        for mi in 0..side as i64 {
+            let n = (a as i64 * (li - half as i64) - (mi - half as i64)).unsigned_abs() as usize;
+            if n > m || summed[n] {
+                continue;
+            }
+            if deadline.passed() {
+                return None;
+            }
+            let cn: BigRational = m0.iter().zip(&m0[n..]).map(|(x, y)| x * y).sum();
+            c[m - n] = cn.clone();
+            c[m + n] = cn;
+            summed[n] = true;
         }
     }
     let cf: Vec<f64> = c.iter().map(crate::rational::rational_to_f64).collect();
