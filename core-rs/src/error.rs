@@ -75,6 +75,12 @@ pub enum Error {
         /// The limit in bytes.
         limit: u64,
     },
+    /// The allocator could not give the buffers of a request within the limit: other objects hold
+    /// the memory (32-bit wasm has 4 GiB for all of them).
+    OutOfMemory {
+        /// Bytes the request asked for.
+        requested: u128,
+    },
     /// A user mask is malformed (empty, wrong sum, unparsable coefficient, ...).
     InvalidMask {
         /// What is wrong, in words.
@@ -148,6 +154,11 @@ impl fmt::Display for Error {
                      (use fewer levels or points)"
                 )
             }
+            Error::OutOfMemory { requested } => write!(
+                f,
+                "could not allocate {requested} bytes for the refined points: the memory is held by other results \
+                 (free some, or use fewer levels or points)"
+            ),
             Error::InvalidMask { reason } => write!(f, "invalid mask: {reason}"),
             Error::BadCoefficient { index, text, position, reason } => {
                 write!(

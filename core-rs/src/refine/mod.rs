@@ -190,6 +190,13 @@ impl Refiner {
         (last + before + ends).checked_mul(8 * dim as u128)
     }
 
+    /// Points of the level before the last (the ping-pong's other buffer), 0 for no levels; the
+    /// request has passed [`Refiner::check`], so it fits.
+    fn count_before(&self, n: usize, levels: u32, topology: Topology) -> usize {
+        let before = levels.checked_sub(1).and_then(|l| self.output_count(n, l, topology));
+        before.and_then(|c| usize::try_from(c).ok()).unwrap_or(0)
+    }
+
     /// The mask `p_k` of rule (3) the refiner applies (the exact rationals its stencils round).
     pub fn mask(&self) -> &Mask {
         &self.mask
@@ -337,6 +344,7 @@ impl Refiner {
         topology: Topology,
     ) -> Result<&'w [f64]> {
         let (n, count) = self.check(coords, dim, levels, topology)?;
+        workspace.reserve([count, self.count_before(n, levels, topology)].map(|c| c * dim))?;
         if topology == Topology::Open && self.points.is_none() {
             let plan =
                 self.open_mask_plan(n, levels).ok_or(Error::OverBudget { requested: None, budget: self.budget })?;
@@ -403,6 +411,18 @@ impl Workspace {
     /// Address of the buffer that holds the last result (for zero-copy views from JavaScript).
     pub fn as_ptr(&self) -> *const f64 {
         self.buffers[0][self.start.min(self.buffers[0].len())..].as_ptr()
+    }
+
+    /// Claims room for `lengths` values in the two buffers before a request writes them, so that
+    /// an allocator out of memory is a refusal: growing them as the levels go aborted (a trap in
+    /// wasm, which left the objects of the module unusable).
+    fn reserve(&mut self, lengths: [usize; 2]) -> Result<()> {
+        for (buffer, len) in self.buffers.iter_mut().zip(lengths) {
+            if let Some(more) = len.checked_sub(buffer.len()).filter(|&more| more > 0) {
+                buffer.try_reserve_exact(more).map_err(|_| Error::OutOfMemory { requested: 8 * len as u128 })?;
+            }
+        }
+        Ok(())
     }
 
     /// Bytes currently held by the buffers.

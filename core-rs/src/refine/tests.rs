@@ -194,6 +194,20 @@ fn budget_is_checked_before_allocating() {
     assert!(small.refine_closed(&SQUARE, 2, 3).is_err());
 }
 
+/// Memory the allocator cannot give, within every limit, is a refusal and leaves the workspace as
+/// it was: growing the buffers level by level aborted (in wasm, a trap that broke the module's
+/// objects once other results held its 4 GiB). Here 4 * 3^36 2D points pass both limits, and
+/// their 9.6e18 bytes are more than any allocation may be (`isize::MAX`).
+#[test]
+fn memory_the_allocator_cannot_give_is_refused() {
+    let r = refiner(3, 3).with_budget(u64::MAX).with_memory_limit(u64::MAX);
+    let mut workspace = Workspace::new();
+    let e = r.refine_with(&mut workspace, &SQUARE, 2, 36, Topology::Closed).unwrap_err();
+    assert!(matches!(e, Error::OutOfMemory { requested } if requested == 16 * 4 * 3u128.pow(36)), "{e:?}");
+    assert!(e.to_string().contains("held by other results"), "{e}");
+    assert_eq!(r.refine_with(&mut workspace, &SQUARE, 2, 2, Topology::Closed).unwrap().len(), 2 * 36);
+}
+
 /// Whatever the point budget says, a request whose buffers pass the memory limit is refused
 /// before anything is allocated; the estimate covers what the refinement really allocates.
 #[test]
