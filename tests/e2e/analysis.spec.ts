@@ -76,6 +76,13 @@ test('the overlay can be changed in the view, and the URL follows', async ({ pag
   await page.getByTestId('scaling-arities').press('Enter');
   await expect(page.getByTestId('scaling-plot')).toHaveAttribute('data-arities', '3,5,7');
   await expect.poll(() => new URL(page.url()).searchParams.get('sa')).toBe('5,7');
+  // Spaces separate as commas do ("5 9" was read as 59).
+  await page.getByTestId('scaling-arities').fill(' 5 9 ');
+  await page.getByTestId('scaling-arities').press('Enter');
+  await expect.poll(() => new URL(page.url()).searchParams.get('sa')).toBe('5,9');
+  await page.getByTestId('scaling-arities').fill('5,7');
+  await page.getByTestId('scaling-arities').press('Enter');
+  await expect.poll(() => new URL(page.url()).searchParams.get('sa')).toBe('5,7');
   await page.getByTestId('scaling-arities').fill('4');
   await page.getByTestId('scaling-arities').press('Enter');
   await expect(page.locator('.scaling-controls [data-testid="notice"]')).toContainText('needs an odd arity');

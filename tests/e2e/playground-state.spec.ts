@@ -125,6 +125,14 @@ test('levels over the point budget are refused with a notice; the picture stays'
   await page.getByTestId('scheme-levels').fill('14');
   await expect(page.getByTestId('notice').filter({ hasText: 'budget' })).toContainText('Still showing level 3');
   await expect(page.getByTestId('refined-curve')).toHaveAttribute('data-point-count', '108');
+  // An arity over the budget is held in its field with its refusal; a new level lets go of both
+  // (the refusal counted the points at the old level).
+  await page.getByTestId('scheme-arity').fill('1001');
+  await expect(page.getByTestId('notice').filter({ hasText: 'Level 3 would make' })).toHaveCount(1);
+  await page.getByTestId('scheme-levels').fill('2');
+  await expect(page.getByTestId('refined-curve')).toHaveAttribute('data-point-count', '36');
+  await expect(page.getByTestId('notice').filter({ hasText: 'would make' })).toHaveCount(0);
+  await expect(page.getByTestId('scheme-arity')).toHaveValue('3');
 });
 
 test('a comparison that more levels take over the budget is left out, said so, and the SVG still saves', async ({

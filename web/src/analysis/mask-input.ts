@@ -72,6 +72,13 @@ function splitCoefficients(text: string): string[] {
 
 /** Splits the coefficient text; every part must be a number or an expression. */
 export function readCoefficients(text: string): Read<string[]> {
+  // Two separators with nothing between (or one first) leave a coefficient out: `-1/16,,9/16` meant
+  // a zero, and read as one coefficient fewer it is another mask (a link refuses it too).
+  const empty = /(^|[,;])\s*[,;]/.exec(text);
+  if (empty) {
+    const at = splitCoefficients(text.slice(0, empty.index)).length + 1;
+    return { ok: false, why: `coefficient ${at} is empty: write 0 for a zero coefficient` };
+  }
   const tokens = splitCoefficients(text);
   if (tokens.length === 0)
     return { ok: false, why: 'no coefficients: type the mask, e.g. -1/16, 0, 9/16, 1, 9/16, 0, -1/16' };

@@ -137,7 +137,9 @@ class ScalingView implements MountedView {
 
   private setArities(): void {
     const s = this.ctx.store.get();
-    const r = readScalingArities(this.aritiesIn.value.replace(/\s+/g, ''), s.points);
+    // Typed, arities may be separated by spaces or semicolons too ("5 7" was read as 57).
+    const typed = this.aritiesIn.value.trim().split(/\s*[\s,;]\s*/).join(',');
+    const r = readScalingArities(typed, s.points);
     if (!r.ok) {
       this.notice.set(`Overlay not changed: ${r.why}.`);
       return;

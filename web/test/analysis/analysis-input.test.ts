@@ -36,6 +36,14 @@ describe('typing a mask', () => {
       why: expect.stringMatching(/character 4 closes/),
     });
     expect(readCoefficients('  ').ok).toBe(false);
+    // Nothing between two commas is a coefficient left out, not a separator twice.
+    expect(readCoefficients('-1/16, 0, 9/16,, 1')).toEqual({
+      ok: false,
+      why: 'coefficient 4 is empty: write 0 for a zero coefficient',
+    });
+    expect(readCoefficients(', 1, 1').ok).toBe(false);
+    expect(readCoefficients('1; ;1').ok).toBe(false);
+    expect(readCoefficients('1/4, 3/4, 3/4, 1/4,')).toEqual({ ok: true, value: ['1/4', '3/4', '3/4', '1/4'] });
     expect(readCoefficients(Array(401).fill('1').join(',')).ok).toBe(false);
     expect(checkCoefficient('1/0')).toMatch(/divides by zero/);
     expect(checkCoefficient('1/ 0.0')).toMatch(/divides by zero/);

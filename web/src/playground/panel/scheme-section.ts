@@ -65,9 +65,10 @@ export class SchemeSection implements Section {
   }
 
   update(s: AppState, info: SchemeInfo | null): void {
-    // The controls show the state unless the user is holding a refused value there.
+    // The controls show the state unless the user is holding a refused value there; a new level
+    // lets go of it (its refusal counted the points at the old level).
     const shown = this.shown;
-    if (!shown || shown.points !== s.points || shown.arity !== s.arity) {
+    if (!shown || shown.points !== s.points || shown.arity !== s.arity || shown.levels !== s.levels) {
       this.pointsSel.value = String(s.points);
       this.arityIn.value = String(s.arity);
       this.schemeNotice.set(null);
