@@ -43,6 +43,12 @@ pub trait ScreenMap {
     /// behind the eye of a perspective camera). Non-finite input gives a non-finite position.
     fn map(&self, point: &[f64]) -> ScreenPoint;
 
+    /// Why the map cannot place points, if it cannot: a NaN or infinite coefficient puts every
+    /// point at NaN, and a reduction for it would keep a few points of its choosing.
+    fn check(&self) -> Result<()> {
+        Ok(())
+    }
+
     /// A bound `L` with `|map(p) - map(q)| <= L |p - q|` for all points, if the map is linear
     /// (it lets [`reduce`](crate::reduce) pass over most points without mapping them).
     fn lipschitz(&self) -> Option<f64> {
@@ -96,6 +102,13 @@ impl Affine {
 
 impl ScreenMap for Affine {
     const DIM: usize = 2;
+
+    fn check(&self) -> Result<()> {
+        if self.0.iter().all(|v| v.is_finite()) {
+            return Ok(());
+        }
+        Err(Error::OutOfRange { what: "view", detail: "every number of the affine map must be finite".into() })
+    }
 
     #[inline(always)]
     fn map(&self, p: &[f64]) -> ScreenPoint {

@@ -140,6 +140,7 @@ impl Reduced {
 /// `map`, into `out` (see the module documentation for the guarantee).
 pub fn reduce<M: ScreenMap>(coords: &[f64], map: &M, screen: &Screen, out: &mut Reduced) -> Result<()> {
     screen.check()?;
+    map.check()?;
     let dim = M::DIM;
     if dim == 0 || dim > MAX_MAP_DIM {
         return Err(Error::OutOfRange {

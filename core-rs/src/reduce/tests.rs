@@ -359,6 +359,19 @@ fn a_map_of_too_many_coordinates_is_refused() {
 }
 
 #[test]
+fn a_view_that_is_not_finite_is_refused() {
+    // It was accepted, every point landed at NaN, and four points were kept.
+    let mut out = Reduced::default();
+    let coords: Vec<f64> = (0..100).map(f64::from).collect();
+    for bad in [f64::NAN, f64::INFINITY] {
+        let view = Affine([bad, 0.0, 0.0, 1.0, 0.0, 0.0]);
+        let e = reduce(&coords, &view, &Screen::new(100.0, 100.0), &mut out).unwrap_err();
+        assert!(e.to_string().contains("must be finite"), "{e}");
+    }
+    assert!(reduce(&coords, &Affine::flip_y(1.0, 0.0, 100.0), &Screen::new(100.0, 100.0), &mut out).is_ok());
+}
+
+#[test]
 fn off_screen_runs_keep_their_ends() {
     // Left of the viewport from point 1 to point 8, then back in.
     let xs = [50.0, -20.0, -30.0, -25.0, -40.0, -60.0, -10.0, -15.0, -20.0, 50.0];
