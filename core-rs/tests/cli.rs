@@ -157,3 +157,37 @@ fn a_slow_mask_answers_within_its_budget_with_bounds_that_hold() {
     assert!(lower <= 3.990855756661599 && upper >= 1.7055730103070108 && lower <= upper, "{lower} {upper}");
     assert!(json.contains("\"class\": \""), "{json}");
 }
+
+/// A mask too long for one argument (Linux takes 128 KiB) comes from a file; the file's problems
+/// are named in one line.
+#[test]
+fn a_long_mask_is_read_from_a_file() {
+    let dir = std::env::temp_dir().join(format!("asub-mask-file-{}", std::process::id()));
+    std::fs::create_dir_all(&dir).expect("a temporary folder");
+    // p = (1 + z + .. + z^1000) q at a = 1001, q positive: 12,000 coefficients, over 128 KiB.
+    let q: Vec<u64> = (0..11_000).map(|i| 1 + i % 7).collect();
+    let mut p = vec![0u64; q.len() + 1000];
+    for (i, x) in q.iter().enumerate() {
+        for j in 0..1001 {
+            p[i + j] += x;
+        }
+    }
+    let total: u64 = q.iter().sum();
+    let text: Vec<String> = p.iter().map(|x| format!("{x}/{total}")).collect();
+    let long = dir.join("long.txt");
+    std::fs::write(&long, text.join(", ")).expect("the mask file");
+    assert!(std::fs::metadata(&long).unwrap().len() > 128 * 1024);
+    let out = run(&["analyze", "--arity", "1001", "--mask-file", long.to_str().unwrap(), "--budget-ms", "500"], b"");
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    assert!(String::from_utf8_lossy(&out.stdout).contains("\"arity\": 1001"));
+    let missing = dir.join("missing.txt");
+    let line = refused(&["analyze", "--arity", "2", "--mask-file", missing.to_str().unwrap()], b"");
+    assert!(line.starts_with("asub: cannot read --mask-file "), "{line}");
+    let binary = dir.join("binary.txt");
+    std::fs::write(&binary, [b'1', b',', 0xff, b'1']).unwrap();
+    let line = refused(&["analyze", "--arity", "2", "--mask-file", binary.to_str().unwrap()], b"");
+    assert!(line.contains("not UTF-8"), "{line}");
+    let line = refused(&["analyze", "--arity", "2", "--mask", "1,1", "--mask-file", long.to_str().unwrap()], b"");
+    assert!(line.contains("either --mask or --mask-file"), "{line}");
+    std::fs::remove_dir_all(&dir).ok();
+}

@@ -7,10 +7,9 @@
 use super::Failure;
 
 pub(super) const USAGE: &str = "usage: asub mask --points N --arity A | asub refine (--points N --arity A | --arity A \
---mask \"p_K,...\" [--first K] [--param NAME=VALUE]) --levels L [--open] [--budget P] [--level-by-level] < points.csv \
-| asub analyze (--points N --arity A | --arity A --mask \"p_K,...\" [--first K] [--param NAME=VALUE]) [--budget-ms MS] \
-| asub sweep --arity A --mask \"p_K,...\" [--first K] --param NAME=LO:HI:COUNT [--boundaries] | asub presets \
-| asub table";
+MASK) --levels L [--open] [--budget P] [--level-by-level] < points.csv | asub analyze (--points N --arity A | --arity A \
+MASK) [--budget-ms MS] | asub sweep --arity A MASK --param NAME=LO:HI:COUNT [--boundaries] | asub presets | asub table; \
+MASK is (--mask \"p_K,...\" | --mask-file PATH) [--first K] [--param NAME=VALUE]";
 
 /// Characters of a bad token shown in a message.
 const SHOWN: usize = 40;
@@ -48,7 +47,7 @@ pub(super) struct Args {
 }
 
 /// Every flag by long name, with its short form.
-const FLAGS: [(&str, Option<char>); 12] = [
+const FLAGS: [(&str, Option<char>); 13] = [
     ("points", Some('n')),
     ("arity", Some('a')),
     ("levels", Some('l')),
@@ -58,6 +57,7 @@ const FLAGS: [(&str, Option<char>); 12] = [
     ("closed", None),
     ("level-by-level", None),
     ("mask", Some('m')),
+    ("mask-file", None),
     ("first", None),
     ("param", None),
     ("boundaries", None),
@@ -129,6 +129,7 @@ pub(super) fn parse_args(parser: &mut lexopt::Parser) -> Result<Args, Failure> {
             Long("closed") => args.open = false,
             Long("level-by-level") => args.level_by_level = true,
             Long("mask") | Short('m') => args.mask = Some(text_of(value(parser)?)),
+            Long("mask-file") => args.mask = Some(mask_file(&text_of(value(parser)?))?),
             Long("first") => {
                 let text = text_of(value(parser)?);
                 let first = text.trim().parse();
@@ -141,18 +142,46 @@ pub(super) fn parse_args(parser: &mut lexopt::Parser) -> Result<Args, Failure> {
             _ => return Err(Failure::Input(lexopt_message(arg.unexpected()))),
         }
     }
+    if args.given.contains(&"mask") && args.given.contains(&"mask-file") {
+        return Err(Failure::Input("give either --mask or --mask-file, not both".into()));
+    }
     Ok(args)
+}
+
+/// The mask text of `--mask-file PATH`: a mask of thousands of coefficients does not fit in one
+/// argument (Linux takes 128 KiB), and `refine` reads its points from standard input.
+fn mask_file(path: &str) -> Result<String, Failure> {
+    use std::io::Read;
+    let cannot = |why: String| Failure::Input(format!("cannot read --mask-file {}: {why}", shown(path)));
+    let file = std::fs::File::open(path).map_err(|e| cannot(e.to_string()))?;
+    let mut bytes = Vec::new();
+    // One byte more than a mask may have, so that a longer file is refused without reading it all.
+    file.take(asub::MAX_MASK_TEXT as u64 + 1).read_to_end(&mut bytes).map_err(|e| cannot(e.to_string()))?;
+    if bytes.len() > asub::MAX_MASK_TEXT {
+        return Err(cannot(format!("more than {} bytes, the most a mask may have", asub::MAX_MASK_TEXT)));
+    }
+    String::from_utf8(bytes).map_err(|e| cannot(format!("not UTF-8 (byte {})", e.utf8_error().valid_up_to())))
 }
 
 /// Refuses a flag that `command` does not take (rather than ignoring it).
 pub(super) fn check_flags(command: &str, args: &Args) -> Result<(), Failure> {
     let takes: &[&str] = match command {
         "mask" => &["points", "arity"],
-        "refine" => {
-            &["points", "arity", "levels", "budget", "open", "closed", "level-by-level", "mask", "first", "param"]
-        }
-        "analyze" => &["points", "arity", "mask", "first", "param", "budget-ms"],
-        "sweep" => &["arity", "mask", "first", "param", "boundaries"],
+        "refine" => &[
+            "points",
+            "arity",
+            "levels",
+            "budget",
+            "open",
+            "closed",
+            "level-by-level",
+            "mask",
+            "mask-file",
+            "first",
+            "param",
+        ],
+        "analyze" => &["points", "arity", "mask", "mask-file", "first", "param", "budget-ms"],
+        "sweep" => &["arity", "mask", "mask-file", "first", "param", "boundaries"],
         _ => &[],
     };
     match args.given.iter().find(|flag| !takes.contains(flag)) {
