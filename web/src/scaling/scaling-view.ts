@@ -138,7 +138,10 @@ class ScalingView implements MountedView {
   private setArities(): void {
     const s = this.ctx.store.get();
     // Typed, arities may be separated by spaces or semicolons too ("5 7" was read as 57).
-    const typed = this.aritiesIn.value.trim().split(/\s*[\s,;]\s*/).join(',');
+    const typed = this.aritiesIn.value
+      .trim()
+      .split(/\s*[\s,;]\s*/)
+      .join(',');
     const r = readScalingArities(typed, s.points);
     if (!r.ok) {
       this.notice.set(`Overlay not changed: ${r.why}.`);

@@ -6,10 +6,10 @@
 
 use super::Failure;
 
-pub(super) const USAGE: &str = "usage: asub mask --points N --arity A | asub refine (--points N --arity A | --arity A \
-MASK) --levels L [--open] [--budget P] [--level-by-level] < points.csv | asub analyze (--points N --arity A | --arity A \
-MASK) [--budget-ms MS] | asub sweep --arity A MASK --param NAME=LO:HI:COUNT [--boundaries] | asub presets | asub table; \
-MASK is (--mask \"p_K,...\" | --mask-file PATH) [--first K] [--param NAME=VALUE]";
+pub(super) const USAGE: &str = "usage: asub mask --points N --arity A | asub refine (--points N --arity A | \
+--arity A MASK) --levels L [--open] [--budget P] [--level-by-level] < points.csv | asub analyze (--points N \
+--arity A | --arity A MASK) [--budget-ms MS] | asub sweep --arity A MASK --param NAME=LO:HI:COUNT [--boundaries] \
+| asub presets | asub table; MASK is (--mask \"p_K,...\" | --mask-file PATH) [--first K] [--param NAME=VALUE]";
 
 /// Characters of a bad token shown in a message.
 const SHOWN: usize = 40;
