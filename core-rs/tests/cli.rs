@@ -150,7 +150,7 @@ fn a_slow_mask_answers_within_its_budget_with_bounds_that_hold() {
     let out = run(&["analyze", "--arity", "2", "--mask", SLOW_MASK, "--budget-ms", "300"], b"");
     let json = String::from_utf8_lossy(&out.stdout);
     assert!(out.status.success(), "{}", String::from_utf8_lossy(&out.stderr));
-    assert!(json.contains("\"budget_ms\": 300,\n  \"stopped_early\": true\n}"), "{json}");
+    assert!(json.contains("\"budget_ms\": 300,\n  \"stopped_early\": true,\n  \"work_limited\": false\n}"), "{json}");
     let (lower, upper) = (number_after(&json, "lower"), number_after(&json, "upper"));
     // The whole analysis (--budget-ms 100000, 4 s here) proves 1.7055730103070108 <= alpha <=
     // 3.990855756661599: bounds that hold must meet that interval.

@@ -9,7 +9,7 @@
 //! interpolatory, sum_rules, generation, reproduction, support (exact strings), support_values,
 //! symmetric, centre, holder {lower, upper, tightness, upper_exact}, sobolev, continuity,
 //! not_continuity, class, upper_assumes_stability, method {...}, smoothness_error, budget_ms,
-//! stopped_early,
+//! stopped_early, work_limited,
 //! snapped {sum_rules, sum_rules_as_typed, normalised, largest_change, tolerance, kept_typed_zeros}
 //! (only when printed decimals were snapped), parameter {name, value, value_f64} (only for a
 //! parametric mask)
@@ -17,7 +17,9 @@
 //!
 //! The smoothness analysis runs under a time budget (`budget_ms`, default
 //! [`DEFAULT_ANALYSIS_MS`]): when it runs out, `stopped_early` is `true` and the bounds are those
-//! proven so far, certified but not tight (more time may narrow them).
+//! proven so far, certified but not tight (more time may narrow them). `work_limited` is `true`
+//! when the search used its whole fixed work (products of up to 100 factors) in time and left the
+//! bounds apart: there more time would not narrow them (the binary 10-point scheme: [2.71, 4.19]).
 //!
 //! `continuity` is the largest `m` with `C^m` proven (`-1`: not even continuity proven);
 //! `not_continuity` the smallest `j` with "not `C^j`" proven, or `null`. A number that is not
@@ -103,6 +105,9 @@ pub struct AnalysisReport {
     pub budget_ms: u64,
     /// Whether it ran out of them: then the bounds are certified but not tight.
     pub stopped_early: bool,
+    /// Whether the bounds' search used its whole fixed work in time, leaving them apart: more time
+    /// would not narrow them ([`crate::JsrBounds::work_limited`]).
+    pub work_limited: bool,
 }
 
 /// `lower <= alpha <= upper` for the critical Hölder exponent `alpha`.
@@ -196,6 +201,7 @@ impl AnalysisReport {
             parameter: None,
             budget_ms,
             stopped_early: false,
+            work_limited: false,
         };
         match smoothness_within(mask, deadline) {
             Ok(s) => report.set_smoothness(&s),
@@ -218,6 +224,7 @@ impl AnalysisReport {
         self.class = s.class();
         self.upper_assumes_stability = Some(!s.stable);
         self.stopped_early = s.stopped_early;
+        self.work_limited = s.jsr.work_limited;
         self.method = Some(MethodReport {
             name: METHOD,
             differences: s.differences,

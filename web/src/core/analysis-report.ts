@@ -37,6 +37,8 @@ export interface Analysis {
   readonly budget_ms?: number;
   /** Whether it ran out of them: the bounds hold but more time may narrow them. */
   readonly stopped_early?: boolean;
+  /** Whether the search used its whole fixed work in time, the bounds left apart (more time would not help). */
+  readonly work_limited?: boolean;
   /** Present when typed decimals were snapped to the nearest exact mask with the sum rules they hold to rounding. */
   readonly snapped?: {
     readonly sum_rules: number;
@@ -85,12 +87,18 @@ export function holderText(h: NonNullable<Analysis['holder']>): string {
   return lower === upper ? `${upper} (exact)` : `[${lower}, ${upper}]`;
 }
 
-export function tightnessText(h: NonNullable<Analysis['holder']>, stoppedAfterMs?: number): string {
+export function tightnessText(
+  h: NonNullable<Analysis['holder']>,
+  stoppedAfterMs?: number,
+  workLimited = false,
+): string {
   if (h.tightness === 0) return 'exact: the bounds meet';
   const stopped =
-    stoppedAfterMs === undefined
-      ? ''
-      : `; not tight: the analysis stopped after its ${stoppedAfterMs / 1000} s budget (the bounds still hold)`;
+    stoppedAfterMs !== undefined
+      ? `; not tight: the analysis stopped after its ${stoppedAfterMs / 1000} s budget (the bounds still hold)`
+      : workLimited
+        ? '; not tight: the search used all its work (products of up to 100 matrices), more time would not help'
+        : '';
   if (h.tightness === null) return `a bound is not finite (the computation overflowed)${stopped}`;
   return (
     `upper − lower = ` +
@@ -108,7 +116,7 @@ export function analysisFacts(a: Analysis): Fact[] {
   const facts: Fact[] = [];
   facts.push({ key: 'class', label: 'Smoothness class', value: a.class ?? 'not determined', title: classTitle(a) });
   if (a.holder) {
-    const tightness = tightnessText(a.holder, stoppedAfter(a));
+    const tightness = tightnessText(a.holder, stoppedAfter(a), a.work_limited === true);
     facts.push({
       key: 'holder',
       label: 'Hölder exponent',

@@ -103,6 +103,10 @@ pub struct JsrBounds {
     /// Whether the deadline cut a step short: the bounds hold, but the whole computation would
     /// make them tighter.
     pub stopped_early: bool,
+    /// Whether the branch and bound used its whole work (products of [`JsrBudget::depth`]
+    /// factors, [`JsrBudget::flops`] multiply-adds) within the deadline and left the bounds more
+    /// than a millionth apart: more time would not narrow them, a larger budget of work might.
+    pub work_limited: bool,
 }
 
 /// Bounds on the joint spectral radius of `mats` (all of the same side, at least one).
@@ -127,6 +131,7 @@ pub fn jsr_bounds(mats: &[RatMat], base: Option<u32>, budget: JsrBudget, contain
     // An invariant polytope, when it closes, proves that the best product is extremal.
     let words: Vec<Vec<usize>> = dominant.into_iter().map(|(_, w)| w).collect();
     let polytope = deadline.share(0.8);
+    let mut limited = false;
     let (best, upper, depth, nodes, upper_certificate) =
         match super::polytope::certify_upper(mats, &floats, best.0, &words, &polytope) {
             Some(upper) => (best, upper, 0, 0, "invariant polytope"),
@@ -134,6 +139,7 @@ pub fn jsr_bounds(mats: &[RatMat], base: Option<u32>, budget: JsrBudget, contain
                 cut |= polytope.passed();
                 let (best, upper, depth, nodes, searched_in_time) = search(mats, &floats, best, budget, containing);
                 cut |= !searched_in_time;
+                limited = searched_in_time && upper > best.0 * (1.0 + 1e-6);
                 (best, upper, depth, nodes, "branch and bound")
             }
         };
@@ -149,6 +155,7 @@ pub fn jsr_bounds(mats: &[RatMat], base: Option<u32>, budget: JsrBudget, contain
         exact: false,
         upper_certificate,
         stopped_early: cut,
+        work_limited: limited,
     }
 }
 
@@ -226,6 +233,7 @@ fn scalar_bounds(mats: &[RatMat], base: Option<u32>) -> JsrBounds {
         exact: true,
         upper_certificate: "exact",
         stopped_early: false,
+        work_limited: false,
     }
 }
 
