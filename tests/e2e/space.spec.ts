@@ -366,6 +366,21 @@ test.describe('3D view inside the app', () => {
     expect(errors).toEqual([]);
   });
 
+  test("an arity the 2D picture's level cannot take lowers that level, and says so", async ({ page }) => {
+    // The 2D playground's 20 points at level 4 and a = 27 would make 10,628,820 points: the 3D
+    // view refused the arity for a picture it does not show, where its link took it.
+    const errors = watchErrors(page);
+    await open(page, 'curve=viviani&L=1,2');
+    await page.getByTestId('space-arity').fill('27');
+    await page.getByTestId('space-arity').press('Enter');
+    await expect(page.getByTestId('notice')).toContainText('its level goes from 4 to 3');
+    await expect(page.getByTestId('refined-curve')).toHaveAttribute('data-point-count', String(8 * 27 ** 2));
+    await expect.poll(() => param(page, 'a')).toBe('27');
+    await expect.poll(() => param(page, 'lv')).toBe('3');
+    await expect(page.getByTestId('scheme-levels')).toHaveValue('3');
+    expect(errors).toEqual([]);
+  });
+
   test('a preset sets the paper scheme, samples and levels; a refused scheme keeps the picture', async ({ page }) => {
     await open(page, 'curve=viviani&pts=5&a=5&L=1,2&n=12');
     await page.getByTestId('curve-preset').selectOption('baseball');

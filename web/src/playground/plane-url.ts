@@ -151,7 +151,6 @@ function encodeCompare(c: Compare): string {
 // and design codecs (read before this one) have settled.
 type PlaneUrlState = PlaneSlice & SchemeSlice & MaskSchemeSlice & Pick<ScalingSlice, 'userMask'>;
 
-/** Reads the 2D parameters; the scheme (already read) bounds the levels by the point budget. */
 /** story=level,shape,vertex,part,speed: "2,0,1,s,1" (part s: the stencil, a: all of the level). */
 function parseStory(v: string, s: PlaneUrlState): Read<Story | null> {
   if (v === '' || v === 'off') return ok(null);
@@ -168,6 +167,7 @@ function parseStory(v: string, s: PlaneUrlState): Read<Story | null> {
   return storyFits(s, story) ? ok(story) : bad(`no level ${level} or vertex ${vertex} of shape ${shape} here`);
 }
 
+/** Reads the 2D parameters; the scheme (already read) bounds the levels by the point budget. */
 function readPlane(raw: ReadonlyMap<string, string>, s: Draft<PlaneUrlState>, ignored: string[]): void {
   take(raw, ignored, 'closed', bool, (v) => (s.closed = v));
   take(raw, ignored, 'p', parseShapes, (v) => (s.shapes = v));

@@ -6,11 +6,12 @@
 // goes through Actions.setScheme, which refuses what the 2D view could not draw, and the side
 // panel's scheme controls drive the 3D view through the store.
 
-import { drawingKey } from '../core/schemes';
+import { drawingKey, schemeError } from '../core/schemes';
 import type { Actions } from '../state/actions';
-import { type AppState, drawnMask } from '../state/state';
+import { type AppState, drawnMask, POINT_BUDGET, totalCount } from '../state/state';
 import type { Store } from '../state/store';
 import type { MountedView } from '../state/view';
+import { formatCount } from '../ui/format';
 import { sliceOf, viewStateOf } from './slice';
 import { mountSpaceView, type SpaceViewHandle } from './space-view';
 import type { SpaceViewState } from './state';
@@ -99,6 +100,23 @@ function changeKey(s: AppState, v: SpaceViewState): string {
   return 'space';
 }
 
+/**
+ * Lowers the 2D level, in the scheme's undo step, when the new arity of `v` would take the 2D
+ * picture over the budget: the 2D playground shares the scheme, the 3D view does not show it, and a
+ * link does the same (plane-url). Nothing when the scheme is no scheme, or locked, or the level is.
+ */
+function lowerSharedLevel(store: Store, v: SpaceViewState): { from: number; to: number } | null {
+  const s = store.get();
+  if (schemeError(v.points, v.arity) || (['points', 'arity', 'levels'] as const).some((k) => s.lock.includes(k))) {
+    return null;
+  }
+  let to = s.levels;
+  while (to > 0 && totalCount(s.shapes, v.arity, to, s.closed) > POINT_BUDGET) to--;
+  if (to === s.levels || totalCount(s.shapes, v.arity, to, s.closed) > POINT_BUDGET) return null;
+  store.set({ ...s, levels: to }, { key: 'scheme' });
+  return { from: s.levels, to };
+}
+
 export function mountSpaceApp(el: HTMLElement, store: Store, actions: Actions): MountedView {
   let handle: SpaceViewHandle | null = null;
   /** The view's state as the view last saw it: a store change equal to it needs no redraw. */
@@ -123,13 +141,21 @@ export function mountSpaceApp(el: HTMLElement, store: Store, actions: Actions): 
     const schemeChanged = v.points !== s.points || v.arity !== s.arity;
     applying = true;
     try {
+      let lowered: { from: number; to: number } | null = null;
       if (schemeChanged) {
+        lowered = lowerSharedLevel(store, v);
         const why = actions.setScheme(v.points, v.arity);
         if (why) {
           applying = false;
           refuse(why.startsWith('No such scheme') ? why : `The 2D playground shares the scheme: ${why}`);
           return;
         }
+      }
+      if (lowered) {
+        handle?.notify([
+          `The 2D playground shares the scheme: its level goes from ${lowered.from} to ${lowered.to}, within ` +
+            `the budget of ${formatCount(POINT_BUDGET)} points.`,
+        ]);
       }
       // After a scheme change, the same key folds the rest of the change (a preset's samples and
       // levels) into the scheme's undo step.
