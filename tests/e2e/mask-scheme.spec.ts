@@ -116,6 +116,22 @@ test('a tension of 1e300: no lower bound, said so; the refusal goes with it; the
   expect(errors).toEqual([]);
 });
 
+test('a new mask in the editor is an edit: undo brings back the one it replaced', async ({ page }) => {
+  const errors = watch(page);
+  await page.goto(`./?view=2d&lv=3&closed=1&${SQUARE}&${CHAIKIN}&src=mask`);
+  const coefficients = page.getByTestId('mask-coefficients');
+  await expect(coefficients).toHaveValue('1/4, 3/4, 3/4, 1/4');
+  await coefficients.fill('1/8, 1/2, 3/4, 1/2, 1/8');
+  await page.getByTestId('mask-analyse').click();
+  await expect.poll(() => param(page, 'um')).toBe('1/8,1/2,3/4,1/2,1/8');
+  await page.getByTestId('undo').click();
+  await expect.poll(() => param(page, 'um')).toBe('1/4,3/4,3/4,1/4');
+  await expect(coefficients).toHaveValue('1/4, 3/4, 3/4, 1/4');
+  await page.getByTestId('redo').click();
+  await expect.poll(() => param(page, 'um')).toBe('1/8,1/2,3/4,1/2,1/8');
+  expect(errors).toEqual([]);
+});
+
 async function runSweep(page: Page, count: number): Promise<void> {
   const sweep = page.getByTestId('sweep');
   await expect(sweep).toBeVisible();

@@ -279,7 +279,8 @@ export class AnalysisPanel {
     }
     this.notice.set(null);
     this.actions.setScaling({ userMask: spec });
-    if (value !== this.store.get().paramValue) this.store.set({ ...this.store.get(), paramValue: value });
+    if (value !== this.store.get().paramValue)
+      this.store.set({ ...this.store.get(), paramValue: value }, { key: 'mask' });
   }
 
   private updateMask(s: AppState): void {

@@ -146,11 +146,13 @@ export class Actions {
 
   /**
    * The scaling view's tab, overlay arities and derivatives, and the mask editor's mask.
-   * The callers validate (scaling/scaling-url.ts, analysis/mask-url.ts, the core for the mask);
-   * view settings, not undone.
+   * The callers validate (scaling/scaling-url.ts, analysis/mask-url.ts, the core for the mask).
+   * The view settings are not undone; a new mask is an edit that is (key `mask`, which its
+   * parameter's first value shares), so that the mask it replaced is not lost.
    */
   setScaling(patch: Partial<Pick<AppState, 'tab' | 'scalingArities' | 'deriv' | 'userMask'>>): Refusal {
-    this.store.set({ ...this.s, ...patch }, { record: false });
+    const newMask = patch.userMask !== undefined && patch.userMask !== this.s.userMask;
+    this.store.set({ ...this.s, ...patch }, newMask ? { key: 'mask' } : { record: false });
     return null;
   }
 
