@@ -27,6 +27,9 @@ test('Chaikin from the URL is drawn in the 2D view, and analysed as the current 
   await expect(refined(page)).toHaveAttribute('data-point-count', String(4 * 2 ** 3));
   await expect(page.getByTestId('mask-draw')).toBeChecked();
   await expect(page.getByTestId('readout-name')).toHaveText('your mask (a = 2)');
+  await expect(page.getByTestId('scheme-name')).toHaveText(
+    'Every view draws your mask (a = 2), not the ternary 3-point scheme.',
+  );
   await expect(page.locator('[data-testid="level-count"][data-level="3"]')).toHaveAttribute('data-count', '32');
   const analysis = page.getByTestId('smoothness');
   await expect(analysis).toHaveAttribute('data-source', 'mask');
@@ -36,6 +39,7 @@ test('Chaikin from the URL is drawn in the 2D view, and analysed as the current 
   await page.getByTestId('mask-draw').uncheck();
   await expect(refined(page)).toHaveAttribute('data-point-count', String(4 * 3 ** 3));
   await expect.poll(() => param(page, 'src')).toBeNull();
+  await expect(page.getByTestId('scheme-name')).toHaveText('The ternary 3-point scheme');
   expect(errors).toEqual([]);
 });
 

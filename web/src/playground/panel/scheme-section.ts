@@ -1,7 +1,7 @@
 // The scheme: points N, arity a (shared by every view) and the 2D levels, with the scheme's name.
 
 import type { SchemeInfo } from '../../core/schemes';
-import { type AppState, MAX_ARITY, MAX_LEVELS, MIN_ARITY } from '../../state/state';
+import { type AppState, drawnMask, MAX_ARITY, MAX_LEVELS, MIN_ARITY } from '../../state/state';
 import { h, NoticeSlot, setProp, setText } from '../../ui/dom';
 import type { PlaneActions } from '../plane-actions';
 import { pointsSelect, type Section, section } from './parts';
@@ -87,6 +87,10 @@ export class SchemeSection implements Section {
     setProp(this.arityIn, 'readOnly', lock.has('arity'));
     setProp(this.arityIn, 'disabled', lock.has('arity'));
     setProp(this.levelsIn, 'disabled', lock.has('levels'));
-    setText(this.schemeName, info ? `The ${info.name} scheme` : '');
+    // With `src=mask` every view draws the typed mask: naming the family alone misled.
+    const mask = drawnMask(s);
+    const family = info ? `The ${info.name} scheme` : '';
+    const name = info?.name ?? 'family';
+    setText(this.schemeName, mask ? `Every view draws your mask (a = ${mask.arity}), not the ${name} scheme.` : family);
   }
 }
