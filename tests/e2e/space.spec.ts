@@ -235,6 +235,11 @@ test.describe('3D view: space curves', () => {
     await expect(page.getByTestId('notice')).toBeVisible();
     await expect(page.getByTestId('notice')).toContainText('not a usable number');
     await expect(z).toHaveValue('0.25');
+    // Too large is said as such, with the limit.
+    await z.fill('1e8');
+    await z.press('Enter');
+    await expect(page.getByTestId('notice')).toContainText('“1e8” is beyond ±1e+6; kept 0.25');
+    await expect(z).toHaveValue('0.25');
     await expect(page.getByTestId('refined-curve')).toHaveAttribute('data-point-count', '648');
     expect(errors).toEqual([]);
   });

@@ -310,8 +310,9 @@ mod tests {
     #[test]
     fn a_long_mask_of_high_arity_keeps_to_its_deadline() {
         // p = (1 + z + .. + z^1000) q, q positive (one sum rule): 4,000 coefficients at a = 1001.
-        // Its Sobolev step summed every autocorrelation coefficient exactly, 16 million rational
-        // products, whatever the deadline.
+        // Its Sobolev step summed every autocorrelation coefficient of the reduced mask (3,000
+        // long) exactly, 9 million rational products, whatever the deadline; it now sums the 25 a
+        // 7 x 7 matrix reads.
         let a = 1001;
         let q: Vec<i64> = (0..3000).map(|i| 1 + i % 7).collect();
         let total: i64 = q.iter().sum();
@@ -327,6 +328,9 @@ mod tests {
         let s = smoothness_within(&m, Deadline::after_ms(300)).unwrap();
         assert!(start.elapsed().as_secs_f64() < 3.0, "{:?}", start.elapsed());
         assert!(s.sobolev.is_some() || s.stopped_early, "{s:?}");
+        // With no time at all: no Sobolev value, and said so (the old step computed it anyway).
+        let s = smoothness_within(&m, Deadline::after_ms(0)).unwrap();
+        assert!(s.sobolev.is_none() && s.stopped_early, "{:?}", s.sobolev);
         // With time, the value: phi is the box of [0, 1] smoothed by q, so s >= 1/2.
         let s = smoothness_within(&m, Deadline::after_ms(20_000)).unwrap();
         assert!(s.sobolev.is_some_and(|x| x >= 0.5), "{:?}", s.sobolev);

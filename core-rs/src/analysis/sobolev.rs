@@ -36,9 +36,9 @@ pub fn sobolev_exponent(mask: &Mask) -> Option<f64> {
 /// [`sobolev_exponent`] of the reduced mask `q` (`k` differences taken), or `None` when the
 /// deadline passes first.
 ///
-/// Only the `c_n` the matrix reads are summed: `n = a l - m` for `|l|, |m| <= ceil(M / (a - 1))`,
-/// about `(2 M / (a - 1))^2` of the `2 M + 1`, each exactly (a mask of 6,000 coefficients at
-/// `a = 1001` summed all of them, 36 million rational products, in 35 s past its deadline).
+/// Only the `c_n` the matrix reads are summed, each `|n|` once: `n = a l - m` for
+/// `|l|, |m| <= ceil(M / (a - 1))` and `|n| <= M`, exactly (a mask of 6,000 coefficients at
+/// `a = 1001` summed all `2 M + 1`, 25 million rational products, in 35 s past its deadline).
 pub(super) fn sobolev_exponent_of(q: &[BigRational], arity: u32, k: u32, deadline: &Deadline) -> Option<f64> {
     let a = arity as usize;
     let m = q.len() - 1;

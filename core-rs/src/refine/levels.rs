@@ -4,7 +4,8 @@
 use super::composite::{composites, Composite};
 use super::kernels::{apply_row, interior, interior_composite};
 use super::stencils::{interior_range, Stencils};
-use super::{Refiner, Topology, Workspace};
+use super::{grow, Refiner, Topology, Workspace};
+use crate::error::Result;
 use crate::lagrange::lagrange_weights_f64;
 
 impl Refiner {
@@ -15,9 +16,9 @@ impl Refiner {
         levels: u32,
         topology: Topology,
         ws: &mut Workspace,
-    ) {
+    ) -> Result<()> {
         let Workspace { buffers, ends, .. } = ws;
-        self.levels::<D>(coords, n, levels, topology, buffers, Some(ends));
+        self.levels::<D>(coords, n, levels, topology, buffers, Some(ends)).map(|_| ())
     }
 
     /// The composite rules, built on first use.
@@ -55,33 +56,40 @@ impl Refiner {
         topology: Topology,
         buffers: &mut [Vec<f64>; 2],
         ends: Option<&mut [Vec<f64>; 2]>,
-    ) -> usize {
-        let grow = |buffer: &mut Vec<f64>, len: usize| {
-            if buffer.len() < len {
-                buffer.resize(len, 0.0);
-            }
-        };
+    ) -> Result<usize> {
         if levels == 0 {
-            grow(&mut buffers[0], src.len());
+            grow(&mut buffers[0], src.len())?;
             buffers[0][..src.len()].copy_from_slice(src);
-            return src.len();
+            return Ok(src.len());
         }
         let mut composite = ends.and_then(|scratch| Some((self.composite_for(n, levels, topology)?, scratch)));
         let singles = levels - composite.as_ref().map_or(0, |(c, _)| c.levels);
         let passes = singles + u32::from(composite.is_some());
+        let composite_rows = composite.as_ref().map(|(c, _)| c.rows());
+        let rows_of = |pass: u32| match composite_rows {
+            Some(rows) if pass > singles => rows,
+            _ => self.stencils.arity,
+        };
+        // Both buffers at the sizes the passes will write, before any is made: a request the
+        // allocator cannot hold is refused at once, not after its first levels.
+        let mut need = [0usize; 2];
+        let mut m = n;
+        for pass in 1..=passes {
+            m = next_count(m, rows_of(pass), topology);
+            let slot = &mut need[((passes - pass) % 2) as usize];
+            *slot = (*slot).max(m * D);
+        }
+        grow(&mut buffers[0], need[0])?;
+        grow(&mut buffers[1], need[1])?;
         let mut m = n;
         for pass in 1..=passes {
             let (first, second) = buffers.split_at_mut(1);
             let (dst, other) =
                 if (passes - pass) % 2 == 0 { (&mut first[0], &second[0]) } else { (&mut second[0], &first[0]) };
             let src: &[f64] = if pass == 1 { src } else { &other[..m * D] };
+            let m_next = next_count(m, rows_of(pass), topology);
             let step = composite.as_mut().filter(|_| pass > singles);
-            let rows = step.as_ref().map_or(self.stencils.arity, |(c, _)| c.rows());
-            let m_next = match topology {
-                Topology::Closed => m * rows,
-                Topology::Open => (m - 1) * rows + 1,
-            };
-            grow(dst, m_next * D);
+            grow(dst, m_next * D)?;
             let dst = &mut dst[..m_next * D];
             match (topology, step) {
                 (Topology::Closed, None) => {
@@ -91,11 +99,11 @@ impl Refiner {
                     closed_level::<D>(&c.stencils, src, dst, |s, d, ks| interior_composite::<D>(c, s, d, ks))
                 }
                 (Topology::Open, None) => open_level::<D>(&self.stencils, self.points.unwrap_or(1), src, dst),
-                (Topology::Open, Some((c, scratch))) => self.open_composite_level::<D>(c, src, dst, scratch),
+                (Topology::Open, Some((c, scratch))) => self.open_composite_level::<D>(c, src, dst, scratch)?,
             }
             m = m_next;
         }
-        m * D
+        Ok(m * D)
     }
 
     /// `K` levels of an open polyline in one pass: the ends, which the one-sided rules reach,
@@ -107,19 +115,28 @@ impl Refiner {
         src: &[f64],
         dst: &mut [f64],
         scratch: &mut [Vec<f64>; 2],
-    ) {
+    ) -> Result<()> {
         let m = src.len() / D;
         let rows = c.rows();
         let [left, right] = c.open_ends;
         let sub = c.open_sub;
         let head = left * rows * D;
-        self.levels::<D>(&src[..sub * D], sub, c.levels, Topology::Open, scratch, None);
+        self.levels::<D>(&src[..sub * D], sub, c.levels, Topology::Open, scratch, None)?;
         dst[..head].copy_from_slice(&scratch[0][..head]);
         let tail = (right * rows + 1) * D;
-        let len = self.levels::<D>(&src[(m - sub) * D..], sub, c.levels, Topology::Open, scratch, None);
+        let len = self.levels::<D>(&src[(m - sub) * D..], sub, c.levels, Topology::Open, scratch, None)?;
         let end = dst.len();
         dst[end - tail..].copy_from_slice(&scratch[0][len - tail..len]);
         interior_composite::<D>(c, src, dst, left..m - 1 - right);
+        Ok(())
+    }
+}
+
+/// Points after one pass of `rows` rows from `m` points.
+fn next_count(m: usize, rows: usize, topology: Topology) -> usize {
+    match topology {
+        Topology::Closed => m * rows,
+        Topology::Open => (m - 1) * rows + 1,
     }
 }
 

@@ -190,13 +190,6 @@ impl Refiner {
         (last + before + ends).checked_mul(8 * dim as u128)
     }
 
-    /// Points of the level before the last (the ping-pong's other buffer), 0 for no levels; the
-    /// request has passed [`Refiner::check`], so it fits.
-    fn count_before(&self, n: usize, levels: u32, topology: Topology) -> usize {
-        let before = levels.checked_sub(1).and_then(|l| self.output_count(n, l, topology));
-        before.and_then(|c| usize::try_from(c).ok()).unwrap_or(0)
-    }
-
     /// The mask `p_k` of rule (3) the refiner applies (the exact rationals its stencils round).
     pub fn mask(&self) -> &Mask {
         &self.mask
@@ -344,16 +337,16 @@ impl Refiner {
         topology: Topology,
     ) -> Result<&'w [f64]> {
         let (n, count) = self.check(coords, dim, levels, topology)?;
-        workspace.reserve([count, self.count_before(n, levels, topology)].map(|c| c * dim))?;
-        if topology == Topology::Open && self.points.is_none() {
+        let held = workspace.capacities();
+        let run = if topology == Topology::Open && self.points.is_none() {
             let plan =
                 self.open_mask_plan(n, levels).ok_or(Error::OverBudget { requested: None, budget: self.budget })?;
             match dim {
-                1 => self.run_open_mask::<1>(coords, n, &plan, workspace),
-                2 => self.run_open_mask::<2>(coords, n, &plan, workspace),
-                3 => self.run_open_mask::<3>(coords, n, &plan, workspace),
-                _ => self.run_open_mask::<4>(coords, n, &plan, workspace),
-            };
+                1 => self.run_open_mask::<1>(coords, n, &plan, workspace).map(|_| ()),
+                2 => self.run_open_mask::<2>(coords, n, &plan, workspace).map(|_| ()),
+                3 => self.run_open_mask::<3>(coords, n, &plan, workspace).map(|_| ()),
+                _ => self.run_open_mask::<4>(coords, n, &plan, workspace).map(|_| ()),
+            }
         } else {
             workspace.start = 0;
             match dim {
@@ -362,10 +355,27 @@ impl Refiner {
                 3 => self.run::<3>(coords, n, levels, topology, workspace),
                 _ => self.run::<4>(coords, n, levels, topology, workspace),
             }
+        };
+        if let Err(e) = run {
+            // What a refused request grew goes back: a workspace kept across calls (the wasm
+            // face's) would otherwise hold memory for nothing and make later requests fail.
+            workspace.shrink_to(held);
+            return Err(e);
         }
         let start = workspace.start;
         Ok(&workspace.buffers[0][start..start + count * dim])
     }
+}
+
+/// Grows `buffer` to `len` values (zeros), or says the allocator could not: growing by
+/// `resize` aborts when it cannot (in wasm a trap that leaves the module's objects unusable once
+/// other results hold its 4 GiB). Exactly to `len`, as the passes ask, never doubled.
+pub(super) fn grow(buffer: &mut Vec<f64>, len: usize) -> Result<()> {
+    if let Some(more) = len.checked_sub(buffer.len()).filter(|&more| more > 0) {
+        buffer.try_reserve_exact(more).map_err(|_| Error::OutOfMemory { requested: 8 * len as u128 })?;
+        buffer.resize(len, 0.0);
+    }
+    Ok(())
 }
 
 /// Why `levels` levels of points up to `largest` could overflow, each level growing them by up to
@@ -413,16 +423,21 @@ impl Workspace {
         self.buffers[0][self.start.min(self.buffers[0].len())..].as_ptr()
     }
 
-    /// Claims room for `lengths` values in the two buffers before a request writes them, so that
-    /// an allocator out of memory is a refusal: growing them as the levels go aborted (a trap in
-    /// wasm, which left the objects of the module unusable).
-    fn reserve(&mut self, lengths: [usize; 2]) -> Result<()> {
-        for (buffer, len) in self.buffers.iter_mut().zip(lengths) {
-            if let Some(more) = len.checked_sub(buffer.len()).filter(|&more| more > 0) {
-                buffer.try_reserve_exact(more).map_err(|_| Error::OutOfMemory { requested: 8 * len as u128 })?;
-            }
+    /// The capacities of the buffers, for [`Workspace::shrink_to`].
+    fn capacities(&self) -> [usize; 4] {
+        let [a, b] = &self.buffers;
+        let [c, d] = &self.ends;
+        [a, b, c, d].map(Vec::capacity)
+    }
+
+    /// Gives back what the buffers grew past `capacities` (and the values past them).
+    fn shrink_to(&mut self, capacities: [usize; 4]) {
+        let [a, b] = &mut self.buffers;
+        let [c, d] = &mut self.ends;
+        for (buffer, capacity) in [a, b, c, d].into_iter().zip(capacities) {
+            buffer.truncate(capacity);
+            buffer.shrink_to(capacity);
         }
-        Ok(())
     }
 
     /// Bytes currently held by the buffers.

@@ -40,7 +40,7 @@
 
 use super::composite::Composite;
 use super::kernels::{interior, interior_composite};
-use super::{Refiner, Topology, Workspace};
+use super::{grow, Refiner, Topology, Workspace};
 use crate::error::{Error, Result};
 use crate::lagrange::{lagrange_weights, lagrange_weights_f64};
 use crate::mask::Mask;
@@ -156,18 +156,28 @@ impl Refiner {
         n: usize,
         plan: &Plan,
         ws: &mut Workspace,
-    ) -> usize {
+    ) -> Result<usize> {
         let Workspace { buffers, ends, start } = ws;
         let count = plan.window.1 as usize;
         if plan.passes.is_empty() {
-            grow(&mut buffers[0], count * D);
+            grow(&mut buffers[0], count * D)?;
             buffers[0][..count * D].copy_from_slice(coords);
             *start = 0;
-            return count * D;
+            return Ok(count * D);
         }
-        extend_into::<D>(coords, n, end_degree(&self.mask, n), plan.coarse, &mut ends[0]);
+        extend_into::<D>(coords, n, end_degree(&self.mask, n), plan.coarse, &mut ends[0])?;
         let composite = plan.composite.and_then(|k| self.composites().iter().find(|c| c.levels == k));
         let passes = plan.passes.len();
+        // Both buffers at the sizes the passes will write, first (see `levels`).
+        let mut need = [0usize; 2];
+        let mut lo = plan.coarse.0;
+        for (p, (&(rows, _, _), &(_, last))) in plan.passes.iter().zip(&plan.blocks).enumerate() {
+            let slot = &mut need[(passes - 1 - p) % 2];
+            *slot = (*slot).max((last - lo + 1) as usize * rows as usize * D);
+            lo *= rows;
+        }
+        grow(&mut buffers[0], need[0])?;
+        grow(&mut buffers[1], need[1])?;
         let mut src_lo = plan.coarse.0;
         let mut src_len = (plan.coarse.1 - plan.coarse.0 + 1) as usize;
         for (p, (&(rows, _, _), &(first, last))) in plan.passes.iter().zip(&plan.blocks).enumerate() {
@@ -177,7 +187,7 @@ impl Refiner {
             let src: &[f64] = if p == 0 { &ends[0][..src_len * D] } else { &other[..src_len * D] };
             let ks = (first - src_lo) as usize..(last - src_lo + 1) as usize;
             let len = ks.end * rows as usize;
-            grow(dst, len * D);
+            grow(dst, len * D)?;
             match composite.filter(|_| p + 1 == passes) {
                 Some(c) => interior_composite::<D>(c, src, &mut dst[..len * D], ks),
                 None => interior::<D>(&self.stencils, src, &mut dst[..len * D], ks),
@@ -186,21 +196,21 @@ impl Refiner {
             src_len = len;
         }
         *start = (plan.window.0 - src_lo) as usize * D;
-        count * D
-    }
-}
-
-fn grow(buffer: &mut Vec<f64>, len: usize) {
-    if buffer.len() < len {
-        buffer.resize(len, 0.0);
+        Ok(count * D)
     }
 }
 
 /// The coarse indices `range` of the polyline extended by phantoms (module documentation),
 /// into `out`; the extrapolation weights are the `f64` Lagrange weights (exact integer factors).
-fn extend_into<const D: usize>(coords: &[f64], n: usize, degree: usize, range: (i128, i128), out: &mut Vec<f64>) {
+fn extend_into<const D: usize>(
+    coords: &[f64],
+    n: usize,
+    degree: usize,
+    range: (i128, i128),
+    out: &mut Vec<f64>,
+) -> Result<()> {
     let len = (range.1 - range.0 + 1) as usize;
-    grow(out, len * D);
+    grow(out, len * D)?;
     let mut w = vec![0.0; degree + 1];
     for (slot, k) in out.chunks_exact_mut(D).zip(range.0..=range.1) {
         let (j, nearest): (i128, &dyn Fn(usize) -> usize) = if k < 0 {
@@ -219,6 +229,7 @@ fn extend_into<const D: usize>(coords: &[f64], n: usize, degree: usize, range: (
             }
         }
     }
+    Ok(())
 }
 
 /// `floor(x / y)` for `y > 0`.

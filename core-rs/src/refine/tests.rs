@@ -205,7 +205,12 @@ fn memory_the_allocator_cannot_give_is_refused() {
     let e = r.refine_with(&mut workspace, &SQUARE, 2, 36, Topology::Closed).unwrap_err();
     assert!(matches!(e, Error::OutOfMemory { requested } if requested == 16 * 4 * 3u128.pow(36)), "{e:?}");
     assert!(e.to_string().contains("held by other results"), "{e}");
+    assert_eq!(workspace.bytes(), 0, "a refused request keeps nothing");
     assert_eq!(r.refine_with(&mut workspace, &SQUARE, 2, 2, Topology::Closed).unwrap().len(), 2 * 36);
+    // The buffers are made at the sizes the passes write: one composite pass (3^2 rows) needs no
+    // second buffer, where growing it level by level doubled capacities.
+    let held = workspace.bytes();
+    assert_eq!(held, 8 * 2 * 36, "{held}");
 }
 
 /// Whatever the point budget says, a request whose buffers pass the memory limit is refused

@@ -224,7 +224,8 @@ impl AnalysisReport {
         self.class = s.class();
         self.upper_assumes_stability = Some(!s.stable);
         self.stopped_early = s.stopped_early;
-        self.work_limited = s.jsr.work_limited;
+        // Never both: out of time, more time may narrow the bounds after all.
+        self.work_limited = s.jsr.work_limited && !s.stopped_early;
         self.method = Some(MethodReport {
             name: METHOD,
             differences: s.differences,

@@ -158,7 +158,7 @@ export class AnalysisPanel {
     fromScheme.addEventListener('click', () => this.loadScheme());
     clear.addEventListener('click', () => {
       this.notice.set(null);
-      this.actions.setScaling({ userMask: null });
+      this.actions.setMask(null, null);
     });
     const editor = h(
       'section',
@@ -277,10 +277,7 @@ export class AnalysisPanel {
       this.notice.set(`This mask was not analysed: ${problem}. The previous result is kept.`);
       return;
     }
-    this.notice.set(null);
-    this.actions.setScaling({ userMask: spec });
-    if (value !== this.store.get().paramValue)
-      this.store.set({ ...this.store.get(), paramValue: value }, { key: 'mask' });
+    this.notice.set(this.actions.setMask(spec, value));
   }
 
   private updateMask(s: AppState): void {

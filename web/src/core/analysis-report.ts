@@ -97,7 +97,7 @@ export function tightnessText(
     stoppedAfterMs !== undefined
       ? `; not tight: the analysis stopped after its ${stoppedAfterMs / 1000} s budget (the bounds still hold)`
       : workLimited
-        ? '; not tight: the search used all its work (products of up to 100 matrices), more time would not help'
+        ? '; not tight: the search used all its fixed work (its longest products), more time would not help'
         : '';
   if (h.tightness === null) return `a bound is not finite (the computation overflowed)${stopped}`;
   return (

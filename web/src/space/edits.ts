@@ -61,6 +61,9 @@ export function controlEdit(state: SpaceViewState, event: ControlEvent): Edit {
   }
 }
 
+/** Largest coordinate the point table takes: the scene is sized for curves of radius about 1. */
+export const MAX_COORDINATE = 1e6;
+
 /** The state an edit of one coordinate of the control-point table asks for. */
 export function pointEdit(
   state: SpaceViewState,
@@ -71,11 +74,10 @@ export function pointEdit(
 ): Edit {
   const value = text.trim() === '' ? NaN : Number(text);
   const coords = Array.from(control);
-  if (!Number.isFinite(value) || Math.abs(value) > 1e6) {
+  if (!Number.isFinite(value) || Math.abs(value) > MAX_COORDINATE) {
     const kept = coords[3 * index + axis];
-    return {
-      refused: `Point ${index}, ${'xyz'[axis]}: “${text.trim().slice(0, 40)}” is not a usable number; kept ${kept}.`,
-    };
+    const what = Number.isFinite(value) ? `is beyond ±${MAX_COORDINATE.toExponential()}` : 'is not a usable number';
+    return { refused: `Point ${index}, ${'xyz'[axis]}: “${text.trim().slice(0, 40)}” ${what}; kept ${kept}.` };
   }
   coords[3 * index + axis] = value;
   return { next: { ...state, controlPoints: coords } };

@@ -146,6 +146,9 @@ export function mountSpaceApp(el: HTMLElement, store: Store, actions: Actions): 
         lowered = lowerSharedLevel(store, v);
         const why = actions.setScheme(v.points, v.arity);
         if (why) {
+          // Not reached today (lowerSharedLevel checks what setScheme refuses), but a refused
+          // scheme must not leave the 2D level lowered.
+          if (lowered) store.set({ ...store.get(), levels: lowered.from }, { key: 'scheme' });
           applying = false;
           refuse(why.startsWith('No such scheme') ? why : `The 2D playground shares the scheme: ${why}`);
           return;

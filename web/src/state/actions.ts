@@ -16,6 +16,7 @@ import {
   schemeProblem,
   storyFits,
   totalCount,
+  type UserMaskSpec,
   type ViewName,
 } from './state';
 import type { Store } from './store';
@@ -45,6 +46,13 @@ export function comparisonProblem(s: AppState): Refusal {
   if (arity === null) return null;
   const budget = budgetProblem(s.shapes, arity, s.levels, s.closed);
   return budget && `The comparison is not drawn. ${budget}`;
+}
+
+function sameMask(a: UserMaskSpec | null, b: UserMaskSpec | null): boolean {
+  if (a === null || b === null) return a === b;
+  const same =
+    a.coefficients.length === b.coefficients.length && a.coefficients.every((c, i) => c === b.coefficients[i]);
+  return same && a.arity === b.arity && a.first === b.first;
 }
 
 export class Actions {
@@ -145,14 +153,28 @@ export class Actions {
   }
 
   /**
-   * The scaling view's tab, overlay arities and derivatives, and the mask editor's mask.
-   * The callers validate (scaling/scaling-url.ts, analysis/mask-url.ts, the core for the mask).
-   * The view settings are not undone; a new mask is an edit that is (key `mask`, which its
-   * parameter's first value shares), so that the mask it replaced is not lost.
+   * The scaling view's tab, overlay arities and derivatives: view settings, not undone. The
+   * callers validate (scaling/scaling-url.ts).
    */
-  setScaling(patch: Partial<Pick<AppState, 'tab' | 'scalingArities' | 'deriv' | 'userMask'>>): Refusal {
-    const newMask = patch.userMask !== undefined && patch.userMask !== this.s.userMask;
-    this.store.set({ ...this.s, ...patch }, newMask ? { key: 'mask' } : { record: false });
+  setScaling(patch: Partial<Pick<AppState, 'tab' | 'scalingArities' | 'deriv'>>): Refusal {
+    this.store.set({ ...this.s, ...patch }, { record: false });
+    return null;
+  }
+
+  /**
+   * The mask editor's mask (checked by the core first) and its parameter's value, in one undo
+   * step, so that the mask it replaces is not lost; the same mask at the same value changes
+   * nothing. Cleared, the views draw the family again. While they draw the typed mask, a new one
+   * must keep the 2D picture within the budget.
+   */
+  setMask(mask: UserMaskSpec | null, paramValue: string | null): Refusal {
+    const s = this.s;
+    if (sameMask(mask, s.userMask) && paramValue === s.paramValue) return null;
+    if (mask && s.source === 'mask') {
+      const budget = budgetProblem(s.shapes, mask.arity, s.levels, s.closed);
+      if (budget) return `Every view draws your mask: ${budget}`;
+    }
+    this.store.set({ ...s, userMask: mask, paramValue, source: mask ? s.source : 'family' });
     return null;
   }
 

@@ -199,7 +199,9 @@ describe('the analysis as facts', () => {
     expect(stopped.find((x) => x.key === 'tightness')!.value).toMatch(/not tight: the analysis stopped after its 5 s/);
     // In time, but with all its work used (the binary 10-point scheme's [2.71, 4.19]).
     const limited = analysisFacts({ ...BINARY_4, stopped_early: false, work_limited: true });
-    expect(limited.find((x) => x.key === 'tightness')!.value).toMatch(/used all its work .* more time would not help$/);
+    expect(limited.find((x) => x.key === 'tightness')!.value).toMatch(
+      /used all its fixed work .* more time would not help$/,
+    );
   });
   it('keys analysis jobs by what they analyse', () => {
     expect(jobKey({ kind: 'scheme', points: 4, arity: 2 })).toBe('scheme:4,2');

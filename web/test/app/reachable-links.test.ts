@@ -182,7 +182,7 @@ const otherMoves: fc.Arbitrary<Move>[] = [
       const first = readFirst(f);
       if (!arity.ok || !coefficients.ok || !first.ok) return;
       const spec = { arity: arity.value, coefficients: coefficients.value, first: first.value };
-      if (maskError(spec) === null) app.actions.setScaling({ userMask: spec });
+      if (maskError(spec) === null) app.actions.setMask(spec, s(app).paramValue);
     }),
   fc.constantFrom(...VIEWS).map((view) => (app: App) => void app.actions.setView(view)),
   // A shared link's embed flag and locks (the Share dialog writes them in LOCKABLE's order).

@@ -139,7 +139,7 @@ pub fn jsr_bounds(mats: &[RatMat], base: Option<u32>, budget: JsrBudget, contain
                 cut |= polytope.passed();
                 let (best, upper, depth, nodes, searched_in_time) = search(mats, &floats, best, budget, containing);
                 cut |= !searched_in_time;
-                limited = searched_in_time && upper > best.0 * (1.0 + 1e-6);
+                limited = searched_in_time && !cut && upper > best.0 * (1.0 + 1e-6);
                 (best, upper, depth, nodes, "branch and bound")
             }
         };
