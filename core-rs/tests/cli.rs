@@ -189,5 +189,8 @@ fn a_long_mask_is_read_from_a_file() {
     assert!(line.contains("not UTF-8"), "{line}");
     let line = refused(&["analyze", "--arity", "2", "--mask", "1,1", "--mask-file", long.to_str().unwrap()], b"");
     assert!(line.contains("either --mask or --mask-file"), "{line}");
+    // A command that does not take the flag says so before any file is read.
+    let line = refused(&["mask", "--points", "3", "--arity", "3", "--mask-file", missing.to_str().unwrap()], b"");
+    assert!(line.contains("asub mask does not take --mask-file"), "{line}");
     std::fs::remove_dir_all(&dir).ok();
 }

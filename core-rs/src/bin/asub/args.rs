@@ -35,6 +35,9 @@ pub(super) struct Args {
     pub level_by_level: bool,
     pub open: bool,
     pub mask: Option<String>,
+    /// `--mask-file PATH`, read into `mask` by [`Args::read_mask_file`] once the command is known
+    /// to take it.
+    pub mask_file: Option<std::ffi::OsString>,
     pub first: Option<i64>,
     /// `NAME=VALUE` (or `NAME=LO:HI:COUNT` for `sweep`), as given.
     pub param: Option<String>,
@@ -129,7 +132,7 @@ pub(super) fn parse_args(parser: &mut lexopt::Parser) -> Result<Args, Failure> {
             Long("closed") => args.open = false,
             Long("level-by-level") => args.level_by_level = true,
             Long("mask") | Short('m') => args.mask = Some(text_of(value(parser)?)),
-            Long("mask-file") => args.mask = Some(mask_file(&text_of(value(parser)?))?),
+            Long("mask-file") => args.mask_file = Some(value(parser)?),
             Long("first") => {
                 let text = text_of(value(parser)?);
                 let first = text.trim().parse();
@@ -148,11 +151,24 @@ pub(super) fn parse_args(parser: &mut lexopt::Parser) -> Result<Args, Failure> {
     Ok(args)
 }
 
+impl Args {
+    /// Reads `--mask-file` into `mask`, after [`check_flags`] (a command that does not take the
+    /// flag refuses it before any file is read).
+    pub(super) fn read_mask_file(&mut self) -> Result<(), Failure> {
+        if let Some(path) = self.mask_file.take() {
+            self.mask = Some(mask_file(std::path::Path::new(&path))?);
+        }
+        Ok(())
+    }
+}
+
 /// The mask text of `--mask-file PATH`: a mask of thousands of coefficients does not fit in one
-/// argument (Linux takes 128 KiB), and `refine` reads its points from standard input.
-fn mask_file(path: &str) -> Result<String, Failure> {
+/// argument (Linux takes 128 KiB), and `refine` reads its points from standard input. The path is
+/// used as given (not necessarily UTF-8).
+fn mask_file(path: &std::path::Path) -> Result<String, Failure> {
     use std::io::Read;
-    let cannot = |why: String| Failure::Input(format!("cannot read --mask-file {}: {why}", shown(path)));
+    let shown_path = shown(&path.to_string_lossy());
+    let cannot = |why: String| Failure::Input(format!("cannot read --mask-file {shown_path}: {why}"));
     let file = std::fs::File::open(path).map_err(|e| cannot(e.to_string()))?;
     let mut bytes = Vec::new();
     // One byte more than a mask may have, so that a longer file is refused without reading it all.

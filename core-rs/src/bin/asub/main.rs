@@ -162,13 +162,14 @@ fn run(mut parser: lexopt::Parser, input: impl Read, out: &mut impl Write) -> Re
         Some(lexopt::Arg::Long("help")) | Some(lexopt::Arg::Short('h')) => return Ok(writeln!(out, "{USAGE}")?),
         _ => return Err(Failure::Input(USAGE.into())),
     };
-    let args = parse_args(&mut parser)?;
+    let mut args = parse_args(&mut parser)?;
     if args.help || command == "help" {
         return Ok(writeln!(out, "{USAGE}")?);
     }
     if ["mask", "refine", "analyze", "sweep", "presets", "table"].contains(&command.as_str()) {
         check_flags(&command, &args)?;
     }
+    args.read_mask_file()?;
     match command.as_str() {
         "mask" => writeln!(out, "{}", MaskReport::new(&scheme_of(&args)?)?.to_json_pretty())?,
         "refine" => refine_csv(&args, input, out)?,
