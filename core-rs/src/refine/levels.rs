@@ -89,7 +89,6 @@ impl Refiner {
             let src: &[f64] = if pass == 1 { src } else { &other[..m * D] };
             let m_next = next_count(m, rows_of(pass), topology);
             let step = composite.as_mut().filter(|_| pass > singles);
-            grow(dst, m_next * D)?;
             let dst = &mut dst[..m_next * D];
             match (topology, step) {
                 (Topology::Closed, None) => {

@@ -187,7 +187,6 @@ impl Refiner {
             let src: &[f64] = if p == 0 { &ends[0][..src_len * D] } else { &other[..src_len * D] };
             let ks = (first - src_lo) as usize..(last - src_lo + 1) as usize;
             let len = ks.end * rows as usize;
-            grow(dst, len * D)?;
             match composite.filter(|_| p + 1 == passes) {
                 Some(c) => interior_composite::<D>(c, src, &mut dst[..len * D], ks),
                 None => interior::<D>(&self.stencils, src, &mut dst[..len * D], ks),
