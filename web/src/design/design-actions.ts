@@ -3,7 +3,8 @@
 // applies it or returns why not; a refused request changes nothing (picture and undo history stay).
 
 import { maskErrorAt } from '../core/schemes';
-import { type Actions, budgetProblem, type Refusal } from '../state/actions';
+import type { Actions } from '../state/actions';
+import { budgetProblem, type Refusal } from '../state/budget';
 import { type AppState, drawnMask, paramValueProblem, type UserMaskSpec } from '../state/state';
 
 const get = (actions: Actions): AppState => actions.store.get();

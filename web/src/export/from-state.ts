@@ -5,7 +5,7 @@ import { flatten, pushLevels } from '../core/levels';
 import { fig3Overlay, fig3Points } from '../draw/fig3';
 import { drawnBounds, fitBox } from '../draw/fit';
 import { sampleControlPoints } from '../space';
-import { comparisonProblem } from '../state/actions';
+import { comparisonProblem } from '../state/budget';
 import { type AppState, drawnArity, drawnMask, type MaskAtValue, refinable, type Shape } from '../state/state';
 import type { PointSet } from './points';
 import type { Scene2d } from './scene2d';

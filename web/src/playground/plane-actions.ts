@@ -1,7 +1,8 @@
 // The 2D playground's actions that need its own modules (presets, the import parser); the rest of
 // what the controls ask for is in state/actions.ts. Each returns the reason it refused, or null.
 
-import { Actions, budgetProblem, type Refusal } from '../state/actions';
+import { Actions } from '../state/actions';
+import { budgetProblem, type Refusal } from '../state/budget';
 import { LOCK_LABELS, lockConflicts } from '../state/locks';
 import { drawnArity } from '../state/state';
 import { importPoints } from './import-points';

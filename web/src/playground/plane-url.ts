@@ -11,6 +11,7 @@
 //
 // lv, closed and p are always written; the others when they differ from the default.
 
+import { levelWithinBudget } from '../state/budget';
 import { drawnArity, type MaskSchemeSlice } from '../state/mask-scheme';
 import {
   type Compare,
@@ -27,7 +28,6 @@ import {
   type Shape,
   type Story,
   storyFits,
-  totalCount,
   type ViewBox,
   viewBoxProblem,
 } from '../state/plane';
@@ -179,9 +179,8 @@ function readPlane(raw: ReadonlyMap<string, string>, s: Draft<PlaneUrlState>, ig
     (v) => (s.levels = v),
   );
   const arity = drawnArity(s);
-  if (totalCount(s.shapes, arity, s.levels, s.closed) > POINT_BUDGET) {
-    let l = s.levels;
-    while (l > 0 && totalCount(s.shapes, arity, l, s.closed) > POINT_BUDGET) l--;
+  const l = levelWithinBudget(s.shapes, arity, s.levels, s.closed);
+  if (l !== s.levels) {
     const why = `level ${s.levels} would make more than ${formatCount(POINT_BUDGET)} points; using level ${l}`;
     // Only a level the link asked for is reported: without lv the default yields in silence.
     if (raw.has('lv')) ignored.push(`lv: ${why}`);

@@ -9,7 +9,7 @@ import type { RefineService } from '../core/refine-client';
 import { sharedClient } from '../core/refine-pool';
 import type { Display2d, LevelData } from '../core/refine-protocol';
 import { drawingKey, drawingSchemeOf, type MaskAt } from '../core/schemes';
-import { comparisonProblem } from '../state/actions';
+import { comparisonProblem } from '../state/budget';
 import { type AppState, drawnArity, drawnMask, refinable, refinedCount, type Shape } from '../state/state';
 import { displayFor, displayKey, type ViewDisplay } from './view-display';
 

@@ -8,7 +8,8 @@
 
 import { drawingKey, schemeError } from '../core/schemes';
 import type { Actions } from '../state/actions';
-import { type AppState, drawnMask, POINT_BUDGET, totalCount } from '../state/state';
+import { budgetProblem, levelWithinBudget } from '../state/budget';
+import { type AppState, drawnMask, POINT_BUDGET } from '../state/state';
 import type { Store } from '../state/store';
 import type { MountedView } from '../state/view';
 import { formatCount } from '../ui/format';
@@ -110,9 +111,8 @@ function lowerSharedLevel(store: Store, v: SpaceViewState): { from: number; to: 
   if (schemeError(v.points, v.arity) || (['points', 'arity', 'levels'] as const).some((k) => s.lock.includes(k))) {
     return null;
   }
-  let to = s.levels;
-  while (to > 0 && totalCount(s.shapes, v.arity, to, s.closed) > POINT_BUDGET) to--;
-  if (to === s.levels || totalCount(s.shapes, v.arity, to, s.closed) > POINT_BUDGET) return null;
+  const to = levelWithinBudget(s.shapes, v.arity, s.levels, s.closed);
+  if (to === s.levels || budgetProblem(s.shapes, v.arity, to, s.closed)) return null;
   store.set({ ...s, levels: to }, { key: 'scheme' });
   return { from: s.levels, to };
 }

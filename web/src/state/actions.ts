@@ -2,7 +2,7 @@
 // returns the reason it was refused (shown in place by the caller); a refused request changes nothing.
 
 import { schemeError } from '../core/schemes';
-import { formatCount } from '../ui/format';
+import { budgetProblem, type Refusal } from './budget';
 import {
   type AppState,
   type Compare,
@@ -10,43 +10,16 @@ import {
   type Fig3,
   type Hidden,
   MAX_LEVELS,
-  POINT_BUDGET,
   type Shape,
   type Story,
   schemeProblem,
   storyFits,
-  totalCount,
   type UserMaskSpec,
   type ViewName,
 } from './state';
 import type { Store } from './store';
 
-export type Refusal = string | null;
-
-/** Why this picture cannot be drawn within the budget, or null. */
-export function budgetProblem(shapes: readonly Shape[], arity: number, levels: number, closed: boolean): Refusal {
-  const count = totalCount(shapes, arity, levels, closed);
-  if (count <= POINT_BUDGET) return null;
-  const exact = Number.isSafeInteger(count) ? formatCount(count) : `about ${count.toExponential(2)}`;
-  return (
-    `Level ${levels} would make ${exact} points, over the budget of ${formatCount(POINT_BUDGET)}: choose fewer ` +
-    `levels, a smaller arity or fewer points.`
-  );
-}
-
-/**
- * Why the comparison overlay is left out of the picture and of the exports, or null. It is checked
- * when chosen ({@link Actions.setCompare}), but more levels, points or a closed polygon, which the
- * drawn scheme fits, can take a comparison of a larger arity over the budget: the picture is then
- * drawn without it, and says so, rather than refused.
- */
-export function comparisonProblem(s: AppState): Refusal {
-  const arity =
-    s.compare.kind === 'scheme' ? s.compare.arity : s.compare.kind === 'mask' ? (s.userMask?.arity ?? null) : null;
-  if (arity === null) return null;
-  const budget = budgetProblem(s.shapes, arity, s.levels, s.closed);
-  return budget && `The comparison is not drawn. ${budget}`;
-}
+export type { Refusal } from './budget';
 
 function sameMask(a: UserMaskSpec | null, b: UserMaskSpec | null): boolean {
   if (a === null || b === null) return a === b;

@@ -22,7 +22,7 @@ import { objPolyline } from '../../src/export/obj';
 import { pointsCsv, pointsJson } from '../../src/export/points';
 import { viewForBox } from '../../src/export/scene2d';
 import { buildSvg, xmlEscape } from '../../src/export/svg';
-import { comparisonProblem } from '../../src/state/actions';
+import { comparisonProblem } from '../../src/state/budget';
 import { type AppState, DEFAULT_STATE } from '../../src/state/state';
 
 beforeAll(() => {

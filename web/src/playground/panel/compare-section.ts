@@ -1,7 +1,7 @@
 // Compare: overlay d3's Catmull-Rom, a second scheme of the family or the typed mask on the refined curve.
 
 import { COMPARE_STYLE } from '../../draw/styles';
-import { comparisonProblem } from '../../state/actions';
+import { comparisonProblem } from '../../state/budget';
 import { type AppState, type Compare, MAX_ARITY, MIN_ARITY } from '../../state/state';
 import { h, NoticeSlot, setProp } from '../../ui/dom';
 import type { PlaneActions } from '../plane-actions';
