@@ -18,8 +18,8 @@ describe('wasm core in Node', () => {
   ];
   // Polygons long enough for the composite passes' interior kernels (the wrap and the ends are
   // the rest): the folded kernels (schemes of 4 points or more) write a block's mirror rows through
-  // a buffer in wasm, in every dimension except 2D, and straight from both ends natively
-  // (core-rs/src/refine/mirror.rs), and must still make the same bits.
+  // a buffer in wasm and straight from both ends natively (core-rs/src/refine/mirror.rs), and must
+  // still make the same bits.
   const composite: [number, number, number, number, boolean, number][] = [
     [5, 3, 3, 4, true, 40],
     [4, 2, 2, 7, true, 40],

@@ -131,10 +131,10 @@ fn check<const D: usize>(c: &Composite, label: &str) {
         interior_composite::<D>(c, &src, &mut got, ks.clone());
         let mut outputs = vec![("", got)];
         if let Some(f) = &c.folded {
-            // The other way of writing the mirrored rows (through the buffer in wasm in every
-            // dimension except 2D; natively straight, from both ends).
+            // The other way of writing the mirrored rows (through the buffer in wasm; natively
+            // straight, from both ends).
             let mut other = vec![f64::NAN; want.len()];
-            if mirror_buffered(D) {
+            if mirror_buffered() {
                 interior_folded_by::<D, false>(c, f, &src, &mut other, ks.clone());
             } else {
                 interior_folded_by::<D, true>(c, f, &src, &mut other, ks.clone());
