@@ -176,9 +176,10 @@ fn composite_kernels_match_the_scalar_sums_bit_for_bit() {
     }
 }
 
-/// Whole refinements, closed and open, in one composite pass: the points the kernels make (all
-/// but the wrap of a closed polygon and the ends of an open one) are the reference sums, and
-/// those near the wrap are one running sum over the row, as one level at a time makes them.
+/// Whole refinements, closed and open, in one composite pass: the points the kernels make are
+/// the reference sums. For a closed polygon that is every point, those near the wrap included:
+/// they are the reference sums over the points taken mod n (the polygon three times over, the
+/// middle copy refined). For an open one, all but the ends, which one level at a time makes.
 #[test]
 fn refinements_in_one_composite_pass_are_the_scalar_sums() {
     for (n, a) in [(5u32, 3u32), (3, 5), (4, 2), (6, 3)] {
@@ -192,30 +193,21 @@ fn refinements_in_one_composite_pass_are_the_scalar_sums() {
                 let pts = coordinates(count * dim, u64::from(n * a) + dim as u64, zeros);
                 assert_eq!(r.composite_for(count, c.levels, topology).map(|c| c.levels), Some(c.levels));
                 let out = r.refine(&pts, dim, c.levels, topology).unwrap();
-                let ks = match topology {
-                    Topology::Closed => super::stencils::interior_range(&c.stencils, count),
-                    Topology::Open => c.open_ends[0]..count - 1 - c.open_ends[1],
-                };
-                assert!(ks.len() >= count / 3, "N={n} a={a}: {ks:?}");
-                let want = reference(c, &pts, dim, ks.clone());
-                let range = ks.start * c.rows() * dim..ks.end * c.rows() * dim;
-                let same = want[range.clone()].iter().zip(&out[range]).all(|(p, q)| p.to_bits() == q.to_bits());
-                assert!(same, "N={n} a={a} dim {dim} {topology:?}");
-                if topology == Topology::Closed {
-                    // Near the wrap: one running sum over the row's taps, the points taken mod n.
-                    for k in (0..ks.start).chain(ks.end..count) {
-                        for (r, row) in c.stencils.rows.iter().enumerate().skip(1) {
-                            for d in 0..dim {
-                                let at =
-                                    |t: usize| (k as i64 + row.offset + t as i64).rem_euclid(count as i64) as usize;
-                                let sum =
-                                    row.weights.iter().enumerate().fold(0.0, |s, (t, w)| s + w * pts[at(t) * dim + d]);
-                                let got = out[(k * c.rows() + r) * dim + d];
-                                assert_eq!(sum.to_bits(), got.to_bits(), "N={n} a={a} dim {dim} k {k} row {r}");
-                            }
-                        }
+                let (want, ks) = match topology {
+                    Topology::Closed => {
+                        let thrice = pts.repeat(3);
+                        let all = reference(c, &thrice, dim, count..2 * count);
+                        (all[count * c.rows() * dim..].to_vec(), 0..count)
                     }
-                }
+                    Topology::Open => {
+                        let ks = c.open_ends[0]..count - 1 - c.open_ends[1];
+                        assert!(ks.len() >= count / 3, "N={n} a={a}: {ks:?}");
+                        (reference(c, &pts, dim, ks.clone()), ks)
+                    }
+                };
+                let range = ks.start * c.rows() * dim..ks.end * c.rows() * dim;
+                let differs = want[range.clone()].iter().zip(&out[range]).position(|(p, q)| p.to_bits() != q.to_bits());
+                assert_eq!(differs, None, "N={n} a={a} dim {dim} {topology:?}");
             }
         }
     }

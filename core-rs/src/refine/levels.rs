@@ -139,38 +139,55 @@ fn next_count(m: usize, rows: usize, topology: Topology) -> usize {
     }
 }
 
-/// One closed level: `dst[a k + r] = sum_t w_r[t] src[(k + o_r + t) mod n]`; `interior` writes
-/// the `k` whose windows need no wrap.
+/// One closed level: `dst[a k + r] = sum_t w_r[t] src[(k + o_r + t) mod n]`. `interior` writes
+/// the blocks of the `k` in a range whose windows need no wrap; the others go through it too,
+/// on a copy of the points they read laid out without the wrap ([`wrapped_blocks`]).
 fn closed_level<const D: usize>(
     st: &Stencils,
     src: &[f64],
     dst: &mut [f64],
-    interior: impl FnOnce(&[f64], &mut [f64], std::ops::Range<usize>),
+    interior: impl Fn(&[f64], &mut [f64], std::ops::Range<usize>),
 ) {
     let n = src.len() / D;
-    let a = st.arity;
     let inner = interior_range(st, n);
     interior(src, dst, inner.clone());
-    // Near the wrap (and everywhere when the polygon is shorter than the stencil).
-    for k in (0..inner.start.min(n)).chain(inner.end.max(inner.start).min(n)..n) {
-        for (r, row) in st.rows.iter().enumerate() {
-            let out = &mut dst[(k * a + r) * D..(k * a + r + 1) * D];
-            if row.is_identity() {
-                out.copy_from_slice(&src[k * D..(k + 1) * D]);
-                continue;
-            }
-            let mut acc = [0.0f64; D];
-            // Point `(k + offset + t) mod n`, stepped rather than divided for every tap: a
-            // composite rule has up to 256 rows of up to 12 taps at each of these k.
-            let mut j = (k as i64 + row.offset).rem_euclid(n as i64) as usize;
-            for w in &row.weights {
-                for d in 0..D {
-                    acc[d] += w * src[j * D + d];
-                }
-                j = if j + 1 == n { 0 } else { j + 1 };
-            }
-            out.copy_from_slice(&acc);
-        }
+    // The k near the wrap (every k when the polygon is shorter than the stencil): those after
+    // the interior, then those before it, consecutive modulo n.
+    let (before, after) = (inner.start.min(n), inner.end.max(inner.start).min(n));
+    wrapped_blocks::<D>(st, src, dst, after, n - after + before, interior);
+}
+
+/// The blocks of the `count` coarse `k = first, first + 1, ..` (mod n) by the interior kernel,
+/// run on a copy of the points their windows read, `ext[j] = src[(first + j - pad) mod n]`, so
+/// that the points near the wrap are made with the same operations, in the same order, as all
+/// the others. Before, a scalar loop made them: the same bits for single levels, but a closed
+/// curve of a few control points has most of its points there, at a tenth of the kernels'
+/// speed (binary 4-point, L = 8, 50 points: 0.8 of the time went to 5 of them).
+fn wrapped_blocks<const D: usize>(
+    st: &Stencils,
+    src: &[f64],
+    dst: &mut [f64],
+    first: usize,
+    count: usize,
+    interior: impl Fn(&[f64], &mut [f64], std::ops::Range<usize>),
+) {
+    if count == 0 {
+        return;
+    }
+    let n = src.len() / D;
+    let block = st.arity * D;
+    let pad = (-st.min_offset()).max(0) as usize;
+    let reach = st.max_offset().max(0) as usize;
+    let coarse = |j: usize| (first + j + n - pad % n) % n;
+    let mut ext = Vec::with_capacity((pad + count + reach) * D);
+    for j in 0..pad + count + reach {
+        ext.extend_from_slice(&src[coarse(j) * D..(coarse(j) + 1) * D]);
+    }
+    let mut out = vec![0.0; (pad + count) * block];
+    interior(&ext, &mut out, pad..pad + count);
+    for (i, made) in out[pad * block..].chunks_exact(block).enumerate() {
+        let k = (first + i) % n;
+        dst[k * block..(k + 1) * block].copy_from_slice(made);
     }
 }
 

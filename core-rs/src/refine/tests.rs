@@ -292,6 +292,41 @@ fn short_closed_polygons_wrap_many_times() {
     assert!(out.iter().all(|v| v.is_finite()));
 }
 
+/// A closed polygon has no first point: starting it `s` points later starts its refinement `s a^L`
+/// points later, bit for bit. The points near the wrap go through the same kernels as the others
+/// (on a copy laid out without the wrap), so no point depends on where the polygon was cut, in
+/// one level at a time and in the composite passes alike, and for polygons shorter than the
+/// window (which wrap more than once).
+#[test]
+fn closed_refinement_does_not_depend_on_the_first_point() {
+    let user = crate::mask::Mask::new(
+        2,
+        -1,
+        [1, 3, 3, 1].map(|c| num_rational::BigRational::new(c.into(), 4.into())).to_vec(),
+    );
+    let mut refiners: Vec<(String, Refiner)> = [(4, 2), (5, 3), (3, 3), (6, 2), (3, 5)]
+        .into_iter()
+        .flat_map(|(n, a)| {
+            [true, false].map(|c| (format!("N={n} a={a} composite {c}"), refiner(n, a).with_composite_levels(c)))
+        })
+        .collect();
+    refiners.push(("cubic B-spline".to_string(), Refiner::from_mask(&user.unwrap())));
+    for (label, r) in &refiners {
+        for (count, dim, levels) in [(3, 2, 4), (5, 3, 3), (12, 2, 5), (40, 1, 6), (9, 4, 3)] {
+            let pts: Vec<f64> = (0..count * dim).map(|i| (i as f64 * 0.77).sin() * 3.0 + 0.1).collect();
+            let out = r.refine_closed(&pts, dim, levels).unwrap();
+            let per = out.len() / count;
+            for s in 1..count {
+                let turned = [&pts[s * dim..], &pts[..s * dim]].concat();
+                let got = r.refine_closed(&turned, dim, levels).unwrap();
+                let want = [&out[s * per..], &out[..s * per]].concat();
+                let differs = want.iter().zip(&got).position(|(p, q)| p.to_bits() != q.to_bits());
+                assert_eq!(differs, None, "{label}: {count} points of dim {dim}, L = {levels}, shifted by {s}");
+            }
+        }
+    }
+}
+
 #[test]
 fn symmetric_polygon_stays_symmetric() {
     // A regular polygon refined by a symmetric scheme stays invariant under rotation by one vertex.
