@@ -161,8 +161,10 @@ fn closed_level<const D: usize>(
 /// run on a copy of the points their windows read, `ext[j] = src[(first + j - pad) mod n]`, so
 /// that the points near the wrap are made with the same operations, in the same order, as all
 /// the others. Before, a scalar loop made them: the same bits for single levels, but a closed
-/// curve of a few control points has most of its points there, at a tenth of the kernels'
-/// speed (binary 4-point, L = 8, 50 points: 0.8 of the time went to 5 of them).
+/// curve of a few control points has most of its points there (in wasm, binary 4-point, L = 8,
+/// from 6 points: 0.027-0.029 ms, now 0.005; from 20: 0.018-0.033, now 0.009), and in the
+/// composite passes they rounded unlike the others, so that the points depended on where the
+/// polygon started.
 fn wrapped_blocks<const D: usize>(
     st: &Stencils,
     src: &[f64],
