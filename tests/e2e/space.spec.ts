@@ -129,6 +129,18 @@ test.describe('3D view: space curves', () => {
     }
   });
 
+  test('control points at rounding distance read as on the curve, relative to its size', async ({ page }) => {
+    // Three samples of Viviani's curve measure 1.85e-13 at r = 1 and 1.85e-10 at r = 1000: rounding.
+    for (const r of ['1', '1000']) {
+      await open(page, `curve=viviani&n=3&r=${r}`);
+      const level0 = page.getByTestId('error-table').locator('tbody tr[data-level="0"]');
+      await expect(level0).toHaveCount(1);
+      expect(Number(await level0.getAttribute('data-vertex-error'))).toBeGreaterThan(0);
+      await expect(level0.locator('td').nth(2)).toHaveText('0 (on the curve)');
+      await expect(level0.locator('td').nth(2)).toHaveAttribute('title', /^measured .*: rounding$/);
+    }
+  });
+
   test('more samples bring the refined curve closer to the exact one', async ({ page }) => {
     const finest = async (n: number): Promise<number> => {
       await open(page, `curve=viviani&n=${n}`);

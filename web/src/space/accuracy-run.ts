@@ -3,7 +3,7 @@
 // until the new one is complete; a newer geometry abandons the run.
 
 import { setAttr } from '../ui/dom';
-import type { AccuracyRow } from './accuracy';
+import type { AccuracyReadout } from './accuracy';
 import { renderErrorPlot, renderErrorTable } from './error-readout';
 
 /** Longest stretch of accuracy work before the page gets a turn. */
@@ -31,7 +31,7 @@ export class AccuracyRun {
    * task of its own: the render that asks is long enough). A run already going for `key` goes on:
    * a second render in one task must not restart it. `pause`: wait out a drag first.
    */
-  show(key: string, start: () => Generator<void, AccuracyRow[], void>, pause: boolean): void {
+  show(key: string, start: () => Generator<void, AccuracyReadout, void>, pause: boolean): void {
     if (this.doneFor === key || this.runningFor === key) return;
     this.stop();
     this.runningFor = key;
@@ -53,8 +53,9 @@ export class AccuracyRun {
         }
         this.doneFor = key;
         this.runningFor = '';
-        renderErrorTable(this.table, r.value);
-        renderErrorPlot(this.plot, r.value);
+        const { rows, size } = r.value;
+        renderErrorTable(this.table, rows, size);
+        renderErrorPlot(this.plot, rows, { size });
         this.table.removeAttribute('aria-busy');
       };
       slice();

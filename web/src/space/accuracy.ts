@@ -245,6 +245,13 @@ export interface AccuracyRow {
   readonly polygonError: number;
 }
 
+/** A finished readout: its rows, and what the table needs to word them. */
+export interface AccuracyReadout {
+  readonly rows: readonly AccuracyRow[];
+  /** The exact curve's size, the radius r of its sphere: distances are rounding relative to it. */
+  readonly size: number;
+}
+
 export interface RefinedLevel {
   readonly level: number;
   /** Flat [x, y, z, ...]. */

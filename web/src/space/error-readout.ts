@@ -5,14 +5,36 @@ import { tableHead } from '../ui/dom';
 import { svgEl as svg } from '../ui/svg';
 import type { AccuracyRow } from './accuracy';
 
-/** Below this a distance is rounding noise: the control points lie on the curve. */
-export const EXACT_FLOOR = 1e-13;
+/**
+ * A distance below this fraction of the curve's size is rounding, not a gap: the point is on the
+ * curve. Relative, because the curve scales with r: the control points of Viviani's curve at r = 1
+ * measure up to 1.85e-13 (3 samples), and the same points at r = 1000 measure 1.85e-10.
+ */
+export const ON_CURVE_FRACTION = 1e-12;
 
-export function formatDistance(d: number): string {
-  return d < EXACT_FLOOR ? '0 (on the curve)' : d.toExponential(2);
+/** The on-curve floor of a curve of size 1 (r = 1); onCurve scales it to other sizes. */
+export const EXACT_FLOOR = ON_CURVE_FRACTION;
+
+/** True when distance `d` is rounding on a curve of size `size` (the radius r of its sphere). */
+export function onCurve(d: number, size = 1): boolean {
+  return d < ON_CURVE_FRACTION * size;
 }
 
-export function renderErrorTable(table: HTMLTableElement, rows: readonly AccuracyRow[]): void {
+export function formatDistance(d: number, size = 1): string {
+  return onCurve(d, size) ? '0 (on the curve)' : d.toExponential(2);
+}
+
+/** One distance cell: the value as read, and for a rounding-level one what was measured. */
+function distanceCell(d: number, size: number): HTMLTableCellElement {
+  const td = document.createElement('td');
+  td.textContent = formatDistance(d, size);
+  if (onCurve(d, size))
+    td.title = `measured ${d.toExponential(2)}, under ${ON_CURVE_FRACTION} × r (r = ${size}): rounding`;
+  return td;
+}
+
+/** The table of rows; `size`: the exact curve's size, what a distance is rounding relative to. */
+export function renderErrorTable(table: HTMLTableElement, rows: readonly AccuracyRow[], size = 1): void {
   table.replaceChildren();
   const [caption, head] = tableHead('Largest distance to the exact curve', [
     'level',
@@ -26,29 +48,29 @@ export function renderErrorTable(table: HTMLTableElement, rows: readonly Accurac
     tr.dataset.level = String(row.level);
     tr.dataset.vertexError = String(row.vertexError);
     tr.dataset.polygonError = String(row.polygonError);
-    for (const text of [
-      String(row.level),
-      String(row.pointCount),
-      formatDistance(row.vertexError),
-      formatDistance(row.polygonError),
-    ]) {
+    for (const text of [String(row.level), String(row.pointCount)]) {
       const td = document.createElement('td');
       td.textContent = text;
       tr.append(td);
     }
+    tr.append(distanceCell(row.vertexError, size), distanceCell(row.polygonError, size));
     body.append(tr);
   }
   table.append(caption, head, body);
 }
 
-/** Log-scale plot of both columns against the level. */
-export function renderErrorPlot(host: SVGSVGElement, rows: readonly AccuracyRow[], width = 280, height = 160): void {
+/** Log-scale plot of both columns against the level; on-curve distances (see onCurve) are left out. */
+export function renderErrorPlot(
+  host: SVGSVGElement,
+  rows: readonly AccuracyRow[],
+  { width = 280, height = 160, size = 1 }: { width?: number; height?: number; size?: number } = {},
+): void {
   host.replaceChildren();
   host.setAttribute('viewBox', `0 0 ${width} ${height}`);
   host.setAttribute('width', String(width));
   host.setAttribute('height', String(height));
   const margin = { left: 44, right: 10, top: 10, bottom: 28 };
-  const values = rows.flatMap((r) => [r.vertexError, r.polygonError]).filter((d) => d >= EXACT_FLOOR);
+  const values = rows.flatMap((r) => [r.vertexError, r.polygonError]).filter((d) => !onCurve(d, size));
   if (rows.length === 0 || values.length === 0) return;
   let lo = Math.floor(Math.log10(Math.min(...values)));
   let hi = Math.ceil(Math.log10(Math.max(...values)));
@@ -86,7 +108,7 @@ export function renderErrorPlot(host: SVGSVGElement, rows: readonly AccuracyRow[
     { key: 'vertexError', color: '#2a5bd7', dash: '', name: 'vertices' },
   ];
   for (const { key, color, dash, name } of series) {
-    const shown = rows.filter((r) => r[key] >= EXACT_FLOOR);
+    const shown = rows.filter((r) => !onCurve(r[key], size));
     const g = svg('g', { class: `error-series-${name}` });
     if (shown.length > 1) {
       const d = shown.map((r, i) => `${i === 0 ? 'M' : 'L'}${x(r.level).toFixed(1)},${y(r[key]).toFixed(1)}`).join('');

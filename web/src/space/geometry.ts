@@ -3,6 +3,7 @@
 
 import { drawingKey, type MaskAt } from '../core/schemes';
 import {
+  type AccuracyReadout,
   type AccuracyRow,
   accuracySteps,
   accuracyTable,
@@ -151,4 +152,14 @@ export function* computeAccuracySteps(
 ): Generator<void, AccuracyRow[], void> {
   if (geometry.schemeError === null && !geometry.refined.has(accuracyTop(state, geometry))) yield;
   return yield* accuracySteps(locatorFor(state), accuracyLevels(state, geometry, makeScheme));
+}
+
+/** computeAccuracySteps with what the table needs besides the rows (see AccuracyReadout). */
+export function* accuracyReadoutSteps(
+  state: SpaceViewState,
+  geometry: SpaceGeometry,
+  makeScheme: SchemeFactory,
+): Generator<void, AccuracyReadout, void> {
+  const rows = yield* computeAccuracySteps(state, geometry, makeScheme);
+  return { rows, size: state.r };
 }

@@ -12,7 +12,7 @@ import { AccuracyRun } from './accuracy-run';
 import { type Controls, createControls } from './controls';
 import { controlEdit, type Edit, pointEdit } from './edits';
 import {
-  computeAccuracySteps,
+  accuracyReadoutSteps,
   computeGeometry,
   controlPointsOf,
   geometryKey,
@@ -272,7 +272,7 @@ class SpaceView implements SpaceViewHandle {
   private refreshAccuracy(): void {
     const key = this.geometryFor;
     // The steps are made when the run starts, for the state of that moment (the key still holds).
-    const steps = () => computeAccuracySteps(this.state, this.currentGeometry(), this.makeScheme);
+    const steps = () => accuracyReadoutSteps(this.state, this.currentGeometry(), this.makeScheme);
     this.accuracy.show(key, steps, this.draggingPoint);
   }
 
