@@ -141,6 +141,20 @@ test.describe('3D view: space curves', () => {
     }
   });
 
+  test('a shown level beyond the readout is said to be unmeasured, with the limit', async ({ page }) => {
+    // 16 samples, a = 5: level 6 is 250,000 points, drawn but over the readout's 200,000.
+    await open(page, 'curve=baseball&pts=5&a=5&L=2,6');
+    const table = page.getByTestId('error-table');
+    await expect(table.locator('tbody tr')).toHaveCount(3); // levels 0..2
+    await expect(table.getByTestId('error-table-unmeasured')).toHaveText(
+      'Levels over 200,000 points are not measured: level 6 (250,000 points).',
+    );
+    // Every shown level measured: no such line.
+    await page.getByTestId('space-level-6').uncheck();
+    await expect(table.locator('tbody tr')).toHaveCount(3);
+    await expect(table.getByTestId('error-table-unmeasured')).toHaveCount(0);
+  });
+
   test('more samples bring the refined curve closer to the exact one', async ({ page }) => {
     const finest = async (n: number): Promise<number> => {
       await open(page, `curve=viviani&n=${n}`);

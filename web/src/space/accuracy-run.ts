@@ -53,8 +53,8 @@ export class AccuracyRun {
         }
         this.doneFor = key;
         this.runningFor = '';
-        const { rows, size } = r.value;
-        renderErrorTable(this.table, rows, size);
+        const { rows, size, unmeasured } = r.value;
+        renderErrorTable(this.table, rows, size, unmeasured);
         renderErrorPlot(this.plot, rows, { size });
         this.table.removeAttribute('aria-busy');
       };

@@ -250,6 +250,8 @@ export interface AccuracyReadout {
   readonly rows: readonly AccuracyRow[];
   /** The exact curve's size, the radius r of its sphere: distances are rounding relative to it. */
   readonly size: number;
+  /** Shown levels with no row: too many points to measure (more than the readout's limit). */
+  readonly unmeasured: readonly { readonly level: number; readonly pointCount: number }[];
 }
 
 export interface RefinedLevel {

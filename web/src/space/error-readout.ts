@@ -2,8 +2,10 @@
 // on a log scale, drawn as a small hand-made SVG (the numbers span many decades).
 
 import { tableHead } from '../ui/dom';
+import { formatCount } from '../ui/format';
 import { svgEl as svg } from '../ui/svg';
-import type { AccuracyRow } from './accuracy';
+import type { AccuracyReadout, AccuracyRow } from './accuracy';
+import { ACCURACY_POINTS } from './state';
 
 /**
  * A distance below this fraction of the curve's size is rounding, not a gap: the point is on the
@@ -33,8 +35,31 @@ function distanceCell(d: number, size: number): HTMLTableCellElement {
   return td;
 }
 
-/** The table of rows; `size`: the exact curve's size, what a distance is rounding relative to. */
-export function renderErrorTable(table: HTMLTableElement, rows: readonly AccuracyRow[], size = 1): void {
+/**
+ * The line under the table for shown levels it has no row for (null when there are none), naming
+ * the limit `limit` (the readout's, ACCURACY_POINTS): without it, a table that stops at level 4
+ * while level 6 is drawn reads as if the finer levels were left out by mistake.
+ */
+export function unmeasuredNote(
+  unmeasured: AccuracyReadout['unmeasured'],
+  limit: number = ACCURACY_POINTS,
+): string | null {
+  if (unmeasured.length === 0) return null;
+  const which = unmeasured.map((u) => `${u.level} (${formatCount(u.pointCount)} points)`).join(', ');
+  const levels = unmeasured.length > 1 ? 'levels' : 'level';
+  return `Levels over ${formatCount(limit)} points are not measured: ${levels} ${which}.`;
+}
+
+/**
+ * The table of rows; `size`: the exact curve's size, what a distance is rounding relative to;
+ * `unmeasured`: the shown levels without a row, said in a last line (see unmeasuredNote).
+ */
+export function renderErrorTable(
+  table: HTMLTableElement,
+  rows: readonly AccuracyRow[],
+  size = 1,
+  unmeasured: AccuracyReadout['unmeasured'] = [],
+): void {
   table.replaceChildren();
   const [caption, head] = tableHead('Largest distance to the exact curve', [
     'level',
@@ -57,6 +82,18 @@ export function renderErrorTable(table: HTMLTableElement, rows: readonly Accurac
     body.append(tr);
   }
   table.append(caption, head, body);
+  const note = unmeasuredNote(unmeasured);
+  if (note !== null) {
+    const td = document.createElement('td');
+    td.colSpan = 4;
+    td.textContent = note;
+    const tr = document.createElement('tr');
+    tr.dataset.testid = 'error-table-unmeasured';
+    tr.append(td);
+    const foot = document.createElement('tfoot');
+    foot.append(tr);
+    table.append(foot);
+  }
 }
 
 /** Log-scale plot of both columns against the level; on-curve distances (see onCurve) are left out. */

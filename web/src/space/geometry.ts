@@ -154,6 +154,15 @@ export function* computeAccuracySteps(
   return yield* accuracySteps(locatorFor(state), accuracyLevels(state, geometry, makeScheme));
 }
 
+/**
+ * The shown levels the readout has no row for: those of more than ACCURACY_POINTS points, whose
+ * hundreds of thousands of nearest-point searches would take the page many seconds.
+ */
+export function unmeasuredLevels(state: SpaceViewState, geometry: SpaceGeometry): AccuracyReadout['unmeasured'] {
+  const count = levelCount(state, geometry.control);
+  return state.levels.filter((l) => count(l) > ACCURACY_POINTS).map((level) => ({ level, pointCount: count(level) }));
+}
+
 /** computeAccuracySteps with what the table needs besides the rows (see AccuracyReadout). */
 export function* accuracyReadoutSteps(
   state: SpaceViewState,
@@ -161,5 +170,5 @@ export function* accuracyReadoutSteps(
   makeScheme: SchemeFactory,
 ): Generator<void, AccuracyReadout, void> {
   const rows = yield* computeAccuracySteps(state, geometry, makeScheme);
-  return { rows, size: state.r };
+  return { rows, size: state.r, unmeasured: unmeasuredLevels(state, geometry) };
 }

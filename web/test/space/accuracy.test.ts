@@ -13,7 +13,13 @@ import {
   SEARCHES_PER_STEP,
 } from '../../src/space/accuracy';
 import { type CurveSpec, curveFunction, sampleControlPoints, viviani } from '../../src/space/curves';
-import { accuracyLevels, computeAccuracy, computeGeometry, type SchemeFactory } from '../../src/space/geometry';
+import {
+  accuracyLevels,
+  accuracyReadoutSteps,
+  computeAccuracy,
+  computeGeometry,
+  type SchemeFactory,
+} from '../../src/space/geometry';
 import type { Vec3 } from '../../src/space/projection';
 import { presetState } from '../../src/space/state';
 
@@ -173,6 +179,17 @@ describe('accuracy of real refinement', () => {
     const over = { ...state, levels: [7] }; // 16 * 5^7 = 1,250,000 points
     const top = accuracyLevels(over, computeGeometry(over, wasmFactory), wasmFactory);
     expect(top.map((l) => l.level)).toEqual([0]);
+  });
+
+  it('the readout names the shown levels it leaves out, with their point counts', () => {
+    // 16 samples, a = 5: level 6 is 250,000 points, over the readout's 200,000; level 2 is 400.
+    const state = { ...presetState('baseball'), points: 5, arity: 5, levels: [2, 6] };
+    const steps = accuracyReadoutSteps(state, computeGeometry(state, wasmFactory), wasmFactory);
+    let r = steps.next();
+    while (!r.done) r = steps.next();
+    expect(r.value.rows.map((row) => row.level)).toEqual([0, 1, 2]);
+    expect(r.value.unmeasured).toEqual([{ level: 6, pointCount: 250_000 }]);
+    expect(r.value.size).toBe(state.r);
   });
 
   it('computeGeometry explains an invalid scheme instead of throwing', () => {

@@ -1,6 +1,8 @@
 // The accuracy readout's wording (the DOM tables are checked in tests/e2e/space.spec.ts).
 import { describe, expect, it } from 'vitest';
-import { formatDistance, ON_CURVE_FRACTION, onCurve } from '../../src/space/error-readout';
+import { formatDistance, ON_CURVE_FRACTION, onCurve, unmeasuredNote } from '../../src/space/error-readout';
+import { ACCURACY_POINTS } from '../../src/space/state';
+import { formatCount } from '../../src/ui/format';
 
 describe('distances at rounding level read as on the curve', () => {
   it('level 0 of Viviani with 3 samples (1.85e-13 measured, r = 1) is on the curve', () => {
@@ -18,5 +20,26 @@ describe('distances at rounding level read as on the curve', () => {
     // r = 1e-6: a distance of 1e-14 is 1e-8 of the curve's size, far above rounding.
     expect(formatDistance(1e-14, 1e-6)).toBe('1.00e-14');
     expect(formatDistance(3.33e-1, 1)).toBe('3.33e-1');
+  });
+});
+
+describe('shown levels beyond the readout are said, with its limit', () => {
+  it('names each unmeasured level and the limit of ACCURACY_POINTS', () => {
+    const note = unmeasuredNote([{ level: 6, pointCount: 250_000 }]);
+    expect(note).toBe(`Levels over ${formatCount(ACCURACY_POINTS)} points are not measured: level 6 (250,000 points).`);
+    expect(
+      unmeasuredNote([
+        { level: 6, pointCount: 250_000 },
+        { level: 7, pointCount: 1_250_000 },
+      ]),
+    ).toMatch(/not measured: levels 6 \(250,000 points\), 7 \(1,250,000 points\)\.$/);
+  });
+
+  it('takes its limit from the constant, not from a string', () => {
+    expect(unmeasuredNote([{ level: 3, pointCount: 1728 }], 1000)).toMatch(/^Levels over 1,000 points /);
+  });
+
+  it('says nothing when every shown level is measured', () => {
+    expect(unmeasuredNote([])).toBeNull();
   });
 });
