@@ -270,6 +270,30 @@ test.describe('3D view: space curves', () => {
     expect(errors).toEqual([]);
   });
 
+  test('at 256 samples the point table has every point, its z column whole in the box', async ({ page }) => {
+    await open(page, 'curve=viviani&n=256');
+    await expect(page.getByLabel('point 255 z')).toHaveCount(1);
+    await expect(page.getByTestId('control-point-table').locator('tbody tr')).toHaveCount(256);
+    // The table fits its scrolling box, as it is and with 20 px less (what a scroll bar can take).
+    for (const narrower of [0, 20]) {
+      const fit = await page.getByTestId('control-point-table').evaluate((table, less) => {
+        const box = table.parentElement as HTMLElement;
+        if (less > 0) box.style.width = `${box.clientWidth - less}px`;
+        const right = box.getBoundingClientRect().left + box.clientWidth;
+        const z = table.querySelector('[aria-label="point 255 z"]') as HTMLElement;
+        const zHead = table.querySelectorAll('thead th')[3] as HTMLElement;
+        return {
+          overflow: box.scrollWidth - box.clientWidth,
+          zField: z.getBoundingClientRect().right - right,
+          zHead: zHead.getBoundingClientRect().right - right,
+        };
+      }, narrower);
+      expect(fit.overflow).toBeLessThanOrEqual(0);
+      expect(fit.zField).toBeLessThanOrEqual(0);
+      expect(fit.zHead).toBeLessThanOrEqual(0);
+    }
+  });
+
   test('an absurd sample count is refused with a notice', async ({ page }) => {
     const errors = watchErrors(page);
     await open(page, 'curve=viviani');
