@@ -71,6 +71,20 @@ test('the mask in the scaling view: its scaling function and its table at the pa
   expect(errors).toEqual([]);
 });
 
+test("the scaling plot names the drawn mask as the scheme panel does, not the family's N", async ({ page }) => {
+  const errors = watch(page);
+  // The family is the 5-point scheme; the mask drawn instead is binary, with w = 1/16.
+  await page.goto(`./?view=scaling&pts=5&a=3&${TENSION}&src=mask&pv=1/16`);
+  const plot = page.getByTestId('scaling-plot');
+  await expect(plot).toHaveAttribute('data-source', 'mask');
+  await expect(plot).toHaveAttribute('aria-label', 'Scaling function of your mask (a = 2, value 1/16)');
+  await expect(plot.locator('path.curve')).toHaveAttribute('data-label', 'your mask (a = 2, value 1/16)');
+  // φ with the mask's arity before it and no N after it: the family's 5 is not the mask's.
+  await expect(plot.locator('.panel-0 .axis-label')).toHaveText('2φ');
+  await expect(plot.locator('.legend text')).toHaveText(/^your mask \(a = 2, value 1\/16\), support \[/);
+  expect(errors).toEqual([]);
+});
+
 test('the slider and the typed value move the parameter; the curve and the analysis follow', async ({ page }) => {
   const errors = watch(page);
   await page.goto(`./?view=2d&lv=4&closed=1&${SQUARE}&${TENSION}&src=mask&pv=1/16`);

@@ -206,11 +206,12 @@ class ScalingView implements MountedView {
     if (dropped.length)
       notes.push(`Not drawn: a = ${dropped.join(', ')} (the ${s.points}-point scheme needs an odd arity).`);
     const m = s.userMask;
+    const name = m ? maskLabel(m.arity, s.paramValue) : '';
     if (m && maskErrorAt(m, s.paramValue) === null) {
       if (await stale()) return;
       try {
         curves.push({
-          ...maskCurve(m.arity, m.coefficients, m.first, s.levels, s.deriv, 'your mask', s.paramValue),
+          ...maskCurve(m.arity, m.coefficients, m.first, s.levels, s.deriv, name, s.paramValue),
           color: drawn ? CURVE_COLORS[0] : MASK_COLOR,
           dashed: !drawn,
         });
@@ -219,7 +220,9 @@ class ScalingView implements MountedView {
       }
     }
     if (await stale()) return;
-    const svg = scalingPlotSvg(curves, { width: PLOT_WIDTH, height: PLOT_HEIGHT, points: s.points, deriv: s.deriv });
+    // A drawn mask is no N-point scheme: its φ is written without the family's N.
+    const points = drawn ? null : s.points;
+    const svg = scalingPlotSvg(curves, { width: PLOT_WIDTH, height: PLOT_HEIGHT, points, deriv: s.deriv });
     svg.setAttribute('data-testid', 'scaling-plot');
     svg.setAttribute('data-curves', String(curves.length));
     svg.setAttribute('data-source', drawn ? 'mask' : 'family');
@@ -232,7 +235,8 @@ class ScalingView implements MountedView {
     );
     svg.setAttribute('data-deriv', String(s.deriv));
     svg.setAttribute('data-support', curves.map((c) => c.support.join(',')).join(';'));
-    svg.setAttribute('aria-label', `Scaling functions of the ${s.points}-point scheme for a = ${arities.join(', ')}`);
+    const family = `Scaling functions of the ${s.points}-point scheme for a = ${arities.join(', ')}`;
+    svg.setAttribute('aria-label', drawn ? `Scaling function of ${name}` : family);
     this.plotHost.replaceChildren(svg);
     if (s.deriv === 2) notes.push(...curves.filter((c) => c.secondJump !== null).map((c) => kinkNote(c)));
     notes.push(
@@ -324,6 +328,14 @@ function symbolCopy(arity: number, points: number, shift: number, sCoeffs: reado
     ),
     out,
   );
+}
+
+/**
+ * The typed mask's name in the plot, as the scheme panel words it ("Every view draws your mask
+ * (a = 2, value 1/16)"): the family's N says nothing about it.
+ */
+function maskLabel(arity: number, value: string | null): string {
+  return `your mask (a = ${arity}${value !== null ? `, value ${value}` : ''})`;
 }
 
 function kinkNote(c: ScalingCurve): string {
