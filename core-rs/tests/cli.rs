@@ -41,6 +41,45 @@ fn refused(args: &[&str], input: &[u8]) -> String {
 
 const TRIANGLE: &[u8] = b"0,0\n1,0\n1,1\n";
 
+/// Exit status 0, nothing on stderr; returns stdout.
+fn succeeds(args: &[&str]) -> String {
+    let out = run(args, b"");
+    let stderr = String::from_utf8_lossy(&out.stderr);
+    assert_eq!(out.status.code(), Some(0), "{args:?}: {stderr}");
+    assert!(stderr.is_empty(), "{args:?}: {stderr}");
+    String::from_utf8(out.stdout).expect("UTF-8")
+}
+
+#[test]
+fn each_command_has_its_own_help_and_the_whole_usage_stays() {
+    let whole = succeeds(&["--help"]);
+    assert!(whole.starts_with("usage: asub mask --points N --arity A | asub refine "), "{whole}");
+    assert!(whole.lines().next().unwrap().ends_with("[--first K] [--param NAME=VALUE]"), "{whole}");
+    assert_eq!(succeeds(&["help"]), whole);
+    for (command, flag) in [
+        ("mask", "--points N"),
+        ("refine", "--levels L"),
+        ("analyze", "--budget-ms MS"),
+        ("sweep", "--boundaries"),
+        ("presets", "--help"),
+        ("table", "--help"),
+    ] {
+        let help = succeeds(&[command, "--help"]);
+        assert!(help.starts_with(&format!("usage: asub {command}")), "{help}");
+        assert!(help.contains(flag), "{help}");
+        assert_ne!(help, whole);
+        assert_eq!(succeeds(&[command, "-h"]), help);
+    }
+    assert!(!succeeds(&["mask", "--help"]).contains("--levels"));
+}
+
+#[test]
+fn version_prints_the_name_and_version() {
+    for flag in ["--version", "-V"] {
+        assert_eq!(succeeds(&[flag]), format!("asub {}\n", env!("CARGO_PKG_VERSION")));
+    }
+}
+
 #[test]
 fn a_refinement_the_machine_cannot_hold_is_refused_whatever_the_budget() {
     let line = refused(

@@ -179,9 +179,10 @@ fn mask_file(path: &std::path::Path) -> Result<String, Failure> {
     String::from_utf8(bytes).map_err(|e| cannot(format!("not UTF-8 (byte {})", e.utf8_error().valid_up_to())))
 }
 
-/// Refuses a flag that `command` does not take (rather than ignoring it).
-pub(super) fn check_flags(command: &str, args: &Args) -> Result<(), Failure> {
-    let takes: &[&str] = match command {
+/// The flags `command` takes, by long name (none for a command without flags or that does not
+/// exist).
+pub(super) fn takes(command: &str) -> &'static [&'static str] {
+    match command {
         "mask" => &["points", "arity"],
         "refine" => &[
             "points",
@@ -199,7 +200,17 @@ pub(super) fn check_flags(command: &str, args: &Args) -> Result<(), Failure> {
         "analyze" => &["points", "arity", "mask", "mask-file", "first", "param", "budget-ms"],
         "sweep" => &["arity", "mask", "mask-file", "first", "param", "boundaries"],
         _ => &[],
-    };
+    }
+}
+
+/// The short form of the flag `long`, if it has one.
+pub(super) fn short_of(long: &str) -> Option<char> {
+    FLAGS.iter().find(|(name, _)| *name == long).and_then(|&(_, short)| short)
+}
+
+/// Refuses a flag that `command` does not take (rather than ignoring it).
+pub(super) fn check_flags(command: &str, args: &Args) -> Result<(), Failure> {
+    let takes = takes(command);
     match args.given.iter().find(|flag| !takes.contains(flag)) {
         Some(flag) => Err(Failure::Input(format!("asub {command} does not take --{flag}; {USAGE}"))),
         None => Ok(()),

@@ -14,6 +14,8 @@
 //!                                                       smoothness against the parameter (CSV)
 //! asub presets                                          the library of masks (JSON)
 //! asub table                                            the smoothness table (Markdown)
+//! asub COMMAND --help, asub help COMMAND                 that command's flags, one line each
+//! asub --version                                         the name and version
 //! ```
 //!
 //! User masks are in the paper's normalisation (`aP(z) = (1/a) sum p_k z^k`, so they sum to `a`);
@@ -33,6 +35,7 @@
 
 mod args;
 mod csv;
+mod help;
 mod mask;
 mod sweep;
 #[cfg(test)]
@@ -40,6 +43,7 @@ mod tests;
 
 use args::{check_flags, lexopt_message, parse_args, shown, Args, USAGE};
 use asub::{presets, AnalysisReport, Mask, MaskReport, PresetReport, Refiner, Scheme, Topology, DEFAULT_ANALYSIS_MS};
+use help::{top_level, version, COMMANDS};
 use mask::{evaluated, refuse_mask_flags};
 use std::io::{self, BufWriter, Read, Write};
 use std::process::ExitCode;
@@ -159,14 +163,23 @@ fn refine_csv(args: &Args, input: impl Read, out: &mut impl Write) -> Result<(),
 fn run(mut parser: lexopt::Parser, input: impl Read, out: &mut impl Write) -> Result<(), Failure> {
     let command = match parser.next().map_err(|e| Failure::Input(lexopt_message(e)))? {
         Some(lexopt::Arg::Value(v)) => v.to_string_lossy().into_owned(),
-        Some(lexopt::Arg::Long("help")) | Some(lexopt::Arg::Short('h')) => return Ok(writeln!(out, "{USAGE}")?),
+        Some(lexopt::Arg::Long("help")) | Some(lexopt::Arg::Short('h')) => {
+            return Ok(writeln!(out, "{}", top_level())?)
+        }
+        Some(lexopt::Arg::Long("version")) | Some(lexopt::Arg::Short('V')) => {
+            return Ok(writeln!(out, "{}", version())?)
+        }
         _ => return Err(Failure::Input(USAGE.into())),
     };
-    let mut args = parse_args(&mut parser)?;
-    if args.help || command == "help" {
-        return Ok(writeln!(out, "{USAGE}")?);
+    if command == "help" {
+        return help_command(&mut parser, out);
     }
-    if ["mask", "refine", "analyze", "sweep", "presets", "table"].contains(&command.as_str()) {
+    let mut args = parse_args(&mut parser)?;
+    if args.help {
+        // A command's own help; the whole usage for a command that does not exist.
+        return Ok(write!(out, "{}", help::of_command(&command).unwrap_or_else(|| top_level() + "\n"))?);
+    }
+    if COMMANDS.contains(&command.as_str()) {
         check_flags(&command, &args)?;
     }
     args.read_mask_file()?;
@@ -180,6 +193,19 @@ fn run(mut parser: lexopt::Parser, input: impl Read, out: &mut impl Write) -> Re
         other => return Err(Failure::Input(format!("unknown command {}; {USAGE}", shown(other)))),
     }
     Ok(())
+}
+
+/// `asub help [COMMAND]`: the help of `COMMAND`, or the whole usage when no command is named.
+fn help_command(parser: &mut lexopt::Parser, out: &mut impl Write) -> Result<(), Failure> {
+    match parser.next().map_err(|e| Failure::Input(lexopt_message(e)))? {
+        Some(lexopt::Arg::Value(name)) => {
+            let name = name.to_string_lossy();
+            let text = help::of_command(&name)
+                .ok_or_else(|| Failure::Input(format!("unknown command {}; {USAGE}", shown(&name))))?;
+            Ok(write!(out, "{text}")?)
+        }
+        _ => Ok(writeln!(out, "{}", top_level())?),
+    }
 }
 
 fn main() -> ExitCode {

@@ -33,9 +33,42 @@ fn flags_a_command_does_not_take_are_refused() {
 }
 
 #[test]
-fn help_after_a_command_prints_the_usage() {
-    for args in [&["refine", "--help"][..], &["mask", "-h"], &["help"], &["--help"]] {
-        assert!(cli(args, "").unwrap().starts_with("usage: asub mask"), "{args:?}");
+fn help_alone_prints_the_whole_usage() {
+    for args in [&["help"][..], &["--help"], &["-h"], &["nosuch", "--help"]] {
+        let text = cli(args, "").unwrap();
+        assert!(text.starts_with(&format!("{USAGE}\n")), "{args:?}");
+        assert!(text.contains("asub COMMAND --help"), "{args:?}");
+    }
+}
+
+#[test]
+fn each_command_prints_its_own_help() {
+    for command in COMMANDS {
+        let text = cli(&[command, "--help"], "").unwrap();
+        assert!(text.starts_with(&format!("usage: asub {command}")), "{text}");
+        assert_eq!(cli(&[command, "-h"], "").unwrap(), text);
+        assert_eq!(cli(&["help", command], "").unwrap(), text);
+        assert!(text.lines().all(|line| line.chars().count() <= 100), "{text}");
+        // One line per flag the command takes, each saying what it does, and no other flag.
+        let flags: Vec<&str> =
+            text.lines().filter(|l| l.starts_with("  ") && l.trim_start().starts_with('-')).collect();
+        assert_eq!(flags.len(), args::takes(command).len() + 1, "{text}");
+        for flag in args::takes(command).iter().chain(&["help"]) {
+            let line = flags.iter().find(|l| l.contains(&format!("--{flag} ")) || l.ends_with(&format!("--{flag}")));
+            let line = line.unwrap_or_else(|| panic!("asub {command} --help does not list --{flag}: {text}"));
+            assert!(line.split("  ").filter(|part| !part.trim().is_empty()).count() >= 2, "{line}");
+        }
+    }
+    // Help wins over a flag the command does not take, and reads no input.
+    assert!(cli(&["mask", "--open", "--help"], "not points").unwrap().starts_with("usage: asub mask "));
+    let e = cli(&["help", "nosuch"], "").unwrap_err();
+    assert!(e.starts_with("unknown command \"nosuch\"; usage: asub mask"), "{e}");
+}
+
+#[test]
+fn version_prints_the_crate_version() {
+    for flag in ["--version", "-V"] {
+        assert_eq!(cli(&[flag], "").unwrap(), format!("asub {}\n", env!("CARGO_PKG_VERSION")));
     }
 }
 
