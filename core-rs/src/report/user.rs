@@ -226,6 +226,9 @@ pub struct BoundaryReport {
     pub below: i32,
     /// Certified continuity at `high`.
     pub above: i32,
+    /// Whether `high - low` is at most 1e-4: `false` when the bisection's
+    /// [`crate::MAX_BISECTION_STEPS`] ran out first (a boundary far from 0).
+    pub within_tolerance: bool,
 }
 
 impl BoundaryReport {
@@ -243,6 +246,7 @@ impl BoundaryReport {
             high_f64: rational_to_f64(&b.high),
             below: b.below,
             above: b.above,
+            within_tolerance: b.within_tolerance(),
         }
     }
 }
@@ -254,7 +258,7 @@ pub struct SweepReport {
     pub parameter: String,
     /// One row per value.
     pub rows: Vec<SweepRowReport>,
-    /// The boundaries, each bracketed to 1e-4.
+    /// The boundaries, each bracketed to 1e-4 (unless `within_tolerance` says otherwise).
     pub boundaries: Vec<BoundaryReport>,
 }
 

@@ -21,5 +21,5 @@ pub use presets::{b_spline, b_spline_coefficients, lian, presets, Citation, Pres
 pub use snap::{Snapped, MAX_SNAP_CONDITIONS, MAX_SNAP_LEN, TOLERANCE as SNAP_TOLERANCE};
 pub use sweep::{
     boundaries, boundary_between, smoothness_at, sweep, sweep_values, Boundary, SweepRow, BOUNDARY_TOLERANCE,
-    MAX_SWEEP_COUNT, MIN_SWEEP_COUNT,
+    MAX_BISECTION_STEPS, MAX_SWEEP_COUNT, MIN_SWEEP_COUNT,
 };

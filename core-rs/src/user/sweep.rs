@@ -7,7 +7,9 @@
 //! default work budget and time budget): certified Hölder bounds, the Sobolev estimate and
 //! the class. Where two neighbouring values have different certified classes (the largest `m`
 //! with `C^m` proven), [`boundaries`] bisects, in exact rationals, until the interval is at most
-//! [`BOUNDARY_TOLERANCE`] wide. The boundary so found is that of the *certified* class: near a
+//! [`BOUNDARY_TOLERANCE`] wide, or [`MAX_BISECTION_STEPS`] values have been analysed (over a range
+//! of many powers of two it splits by magnitude first, so that `[0, 1e300]` takes tens of steps,
+//! not a thousand). The boundary so found is that of the *certified* class: near a
 //! boundary where the Hölder exponent tends to an integer only slowly (the 4-point scheme at
 //! `w -> 0+`), the proof of `C^m` needs a tighter bound than the work budget allows, and the
 //! certified region ends a little inside the true one.
@@ -17,7 +19,7 @@ use crate::error::{Error, Result};
 use crate::user::parametric::ParametricMask;
 use num_bigint::BigInt;
 use num_rational::BigRational;
-use num_traits::ToPrimitive;
+use num_traits::{One, Signed, ToPrimitive, Zero};
 
 /// Most values in one sweep.
 pub const MAX_SWEEP_COUNT: usize = 10_000;
@@ -25,6 +27,13 @@ pub const MAX_SWEEP_COUNT: usize = 10_000;
 pub const MIN_SWEEP_COUNT: usize = 2;
 /// Width to which class boundaries are located: `1e-4`.
 pub const BOUNDARY_TOLERANCE: f64 = 1e-4;
+/// Most values analysed to locate one class boundary. These steps locate to
+/// [`BOUNDARY_TOLERANCE`] any boundary up to about `1e12` in magnitude, whatever the range (one
+/// spanning many powers of two is first split by magnitude: `[0, 1e300]` takes about ten steps
+/// for that); the bracket of a boundary farther out is reported as these steps leave it
+/// ([`Boundary::within_tolerance`] is `false`), rather than analysing the mask at a thousand
+/// values.
+pub const MAX_BISECTION_STEPS: u32 = 64;
 
 /// The analysis at one parameter value.
 #[derive(Clone, Debug, PartialEq)]
@@ -130,7 +139,8 @@ pub fn sweep(
 }
 
 /// A change of the certified class between two parameter values at most
-/// [`BOUNDARY_TOLERANCE`] apart.
+/// [`BOUNDARY_TOLERANCE`] apart (unless [`MAX_BISECTION_STEPS`] did not take it so far: see
+/// [`Boundary::within_tolerance`]).
 #[derive(Clone, Debug, PartialEq, Eq)]
 pub struct Boundary {
     /// The value on the low side.
@@ -143,8 +153,26 @@ pub struct Boundary {
     pub above: i32,
 }
 
+/// [`BOUNDARY_TOLERANCE`], exact.
+fn tolerance() -> BigRational {
+    BigRational::new(BigInt::from(1), BigInt::from(10_000))
+}
+
+impl Boundary {
+    /// `high - low`, exact.
+    pub fn width(&self) -> BigRational {
+        &self.high - &self.low
+    }
+
+    /// Whether the bracket is at most [`BOUNDARY_TOLERANCE`] wide: `false` when the bisection
+    /// used its [`MAX_BISECTION_STEPS`] first.
+    pub fn within_tolerance(&self) -> bool {
+        self.width() <= tolerance()
+    }
+}
+
 /// The class boundaries between neighbouring rows of a sweep, each bisected to
-/// [`BOUNDARY_TOLERANCE`].
+/// [`BOUNDARY_TOLERANCE`] (in at most [`MAX_BISECTION_STEPS`] analyses).
 pub fn boundaries(mask: &ParametricMask, rows: &[SweepRow]) -> Vec<Boundary> {
     rows.windows(2)
         .filter(|pair| pair[0].continuity != pair[1].continuity)
@@ -161,13 +189,25 @@ pub fn boundary_between(mask: &ParametricMask, lo: &BigRational, hi: &BigRationa
 
 /// Bisects between two values of different certified class, in exact rationals.
 fn bisect(mask: &ParametricMask, low: (&BigRational, i32), high: (&BigRational, i32)) -> Boundary {
-    let tolerance = BigRational::new(BigInt::from(1), BigInt::from(10_000));
-    let two = BigRational::from_integer(BigInt::from(2));
+    bisect_with(|value| smoothness_at(mask, value).continuity, low, high)
+}
+
+/// Bisects between two values of different class, `continuity(value)` the class at a value:
+/// at most [`MAX_BISECTION_STEPS`] values are tried, split by [`split`].
+fn bisect_with(
+    mut continuity: impl FnMut(&BigRational) -> i32,
+    low: (&BigRational, i32),
+    high: (&BigRational, i32),
+) -> Boundary {
+    let tolerance = tolerance();
     let (mut lo, mut hi) = (low.0.clone(), high.0.clone());
     let (below, mut above) = (low.1, high.1);
-    while &hi - &lo > tolerance {
-        let mid = (&lo + &hi) / &two;
-        let c = smoothness_at(mask, &mid).continuity;
+    for _ in 0..MAX_BISECTION_STEPS {
+        if &hi - &lo <= tolerance {
+            break;
+        }
+        let mid = split(&lo, &hi);
+        let c = continuity(&mid);
         if c == below {
             lo = mid;
         } else {
@@ -176,6 +216,46 @@ fn bisect(mask: &ParametricMask, low: (&BigRational, i32), high: (&BigRational, 
         }
     }
     Boundary { low: lo, high: hi, below, above }
+}
+
+/// Where to split `[lo, hi]` (`lo < hi`): the midpoint, unless the interval spans magnitudes of
+/// more than a factor 4 beyond 1, where the midpoint would take one step for each power of two
+/// (a thousand for `[0, 1e300]`). There it is `0` when the ends have opposite signs, and
+/// otherwise a power of two at about the geometric mean of the ends' magnitudes (the low one
+/// taken as at least 1): a boundary anywhere in `[0, 2^k]` is then bracketed between powers of
+/// two in about `log2 k` steps.
+fn split(lo: &BigRational, hi: &BigRational) -> BigRational {
+    let one = BigRational::one();
+    let four = BigRational::from_integer(BigInt::from(4));
+    if lo.is_negative() && hi.is_positive() {
+        if -lo > four || *hi > four {
+            return BigRational::zero();
+        }
+    } else if hi.is_positive() || lo.is_negative() {
+        // Both ends on one side of 0 (one of them maybe 0): the magnitudes, small then large.
+        let (small, large) = if hi.is_positive() { (lo.clone(), hi.clone()) } else { (-hi, -lo) };
+        let small = if small > one { small } else { one };
+        if large > &small * &four {
+            // floor(log2) of both is at least 0 and differs by at least 2, so the power of two
+            // 2^m, m = ceil((e_small + e_large) / 2), is strictly between them.
+            let m = (floor_log2(&small) + floor_log2(&large)).div_ceil(2);
+            let power = BigRational::from_integer(BigInt::one() << m);
+            return if hi.is_positive() { power } else { -power };
+        }
+    }
+    (lo + hi) / BigRational::from_integer(BigInt::from(2))
+}
+
+/// `floor(log2(q))` for `q >= 1`.
+fn floor_log2(q: &BigRational) -> u64 {
+    let (n, d) = (q.numer().magnitude(), q.denom().magnitude());
+    // n / d lies in (2^(bits(n) - bits(d) - 1), 2^(bits(n) - bits(d) + 1)).
+    let e = n.bits().saturating_sub(d.bits());
+    if *n >= d << e {
+        e
+    } else {
+        e.saturating_sub(1)
+    }
 }
 
 #[cfg(test)]
@@ -197,6 +277,59 @@ mod tests {
         }
         assert!(sweep_values(&q(1, 1), &q(0, 1), 3).is_err());
         assert_eq!(sweep_values(&q(0, 1), &q(1, 1), MAX_SWEEP_COUNT).unwrap().len(), MAX_SWEEP_COUNT);
+    }
+
+    /// The boundary that `bisect_with` finds for a class that changes at `at`, and the values
+    /// it tried.
+    fn located(at: &BigRational, lo: &BigRational, hi: &BigRational) -> (Boundary, usize) {
+        let mut tried = 0;
+        let class = |v: &BigRational| {
+            tried += 1;
+            i32::from(v < at)
+        };
+        let b = bisect_with(class, (lo, 1), (hi, 0));
+        (b, tried)
+    }
+
+    #[test]
+    fn bisection_over_many_powers_of_two_splits_by_magnitude() {
+        let huge = BigRational::from_integer(BigInt::from(10u32).pow(307)) * q(5, 2);
+        // The 4-point scheme's boundary near w = 0.19 between w = 0 and the sweep's next value
+        // 2.5e307: about 1040 halvings, 25 steps split by magnitude.
+        let (b, tried) = located(&q(19273, 100_000), &q(0, 1), &huge);
+        assert!(b.within_tolerance() && b.low < q(19273, 100_000) && q(19273, 100_000) <= b.high, "{b:?}");
+        assert!(tried <= 30, "{tried}");
+        // The same below 0, across 0, and for a boundary far out.
+        let (b, tried) = located(&q(-19273, 100_000), &-&huge, &q(0, 1));
+        assert!(b.within_tolerance() && b.low < q(-19273, 100_000) && tried <= 30, "{b:?} {tried}");
+        let (b, tried) = located(&q(3, 7), &-&huge, &huge);
+        assert!(b.within_tolerance() && b.low < q(3, 7) && q(3, 7) <= b.high && tried <= 32, "{b:?} {tried}");
+        let far = BigRational::from_integer(BigInt::from(10u64).pow(12)) + q(1, 3);
+        let (b, tried) = located(&far, &q(0, 1), &huge);
+        assert!(tried <= MAX_BISECTION_STEPS as usize, "{tried}");
+        assert!(b.within_tolerance() && b.low < far && far <= b.high, "{b:?}");
+        // Within a factor 4 the midpoint is kept: the same steps as before.
+        let (b, tried) = located(&q(19273, 100_000), &q(1, 8), &q(1, 4));
+        assert_eq!((b.low, b.high, tried), (q(3157, 16384), q(1579, 8192), 11));
+    }
+
+    #[test]
+    fn bisection_stops_after_its_steps() {
+        // A boundary at 1e300 + 1/3 cannot be located to 1e-4 in 64 steps: the bracket is
+        // reported as it stands, still around the change.
+        let huge = BigRational::from_integer(BigInt::from(10u32).pow(300));
+        let at = &huge + q(1, 3);
+        let (b, tried) = located(&at, &q(0, 1), &(&huge * q(4, 1)));
+        assert_eq!(tried, MAX_BISECTION_STEPS as usize);
+        assert!(!b.within_tolerance() && b.low < at && at <= b.high, "{b:?}");
+        for (lo, hi) in [(q(0, 1), q(1, 1)), (q(-1, 1), q(0, 1)), (q(0, 1), q(5, 1)), (q(-5, 1), q(0, 1))] {
+            let m = split(&lo, &hi);
+            assert!(lo < m && m < hi, "{lo} {m} {hi}");
+        }
+        assert_eq!(floor_log2(&q(1, 1)), 0);
+        assert_eq!(floor_log2(&q(7, 2)), 1);
+        assert_eq!(floor_log2(&q(8, 1)), 3);
+        assert_eq!(floor_log2(&q(17, 2)), 3);
     }
 
     #[test]

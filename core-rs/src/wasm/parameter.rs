@@ -77,9 +77,9 @@ impl UserMask {
         Ok(crate::sweep_values(&lo, &hi, count).map_err(js_err)?.iter().map(ToString::to_string).collect())
     }
 
-    /// Where the certified class changes between `lo` and `hi`, bisected to 1e-4:
-    /// `{"low", "high", "low_f64", "high_f64", "below", "above"}`, or `null` when both sides
-    /// have the same class.
+    /// Where the certified class changes between `lo` and `hi`, bisected to 1e-4 in at most
+    /// [`crate::MAX_BISECTION_STEPS`] analyses: `{"low", "high", "low_f64", "high_f64", "below",
+    /// "above", "within_tolerance"}`, or `null` when both sides have the same class.
     #[wasm_bindgen(js_name = boundaryBetween)]
     pub fn boundary_between(
         &self,
