@@ -197,6 +197,48 @@ fn a_slow_mask_answers_within_its_budget_with_bounds_that_hold() {
     assert!(json.contains("\"class\": \""), "{json}");
 }
 
+/// A class boundary near 1e399: the rows are past the range of an `f64`, and 1e-4 cannot be
+/// reached in the bisection's steps.
+#[test]
+fn a_boundary_far_out_is_bracketed_in_bounded_steps_and_printed_as_numbers() {
+    let args = ["sweep", "-a", "2", "--mask", "w*1e-399,1,1-w*1e-399", "--param", "w=5e398:1e400:3", "--boundaries"];
+    let out = run(&args, b"");
+    let (stdout, stderr) = (String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    let rows: Vec<&str> = stdout.lines().collect();
+    assert_eq!(rows.len(), 2, "{stdout}");
+    assert!(rows[1].starts_with("9.99999999999") && rows[1].ends_with("e398,0,-1"), "{stdout}");
+    assert!(!stdout.contains("inf") && !stdout.contains("NaN"), "{stdout}");
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    assert!(stderr.starts_with("asub sweep: the class changes between 9.99999999999"), "{stderr}");
+    assert!(stderr.contains("wider than 0.0001, because the bisection stops after 64 analyses"), "{stderr}");
+}
+
+/// The case that ran for minutes: 1040 analyses, the bracket halved from 2.5e307 to 1e-4. About
+/// 25 analyses now, 2 s in a release build but half a minute in a debug one (exact arithmetic
+/// with 1000-bit values unoptimised): `cargo test --release -p asub --test cli -- --ignored`.
+#[test]
+#[ignore]
+fn a_sweep_over_a_huge_range_finds_its_boundary_in_seconds() {
+    let args = ["sweep", "--arity", "2", "--mask", "-w,0,1/2+w,1,1/2+w,0,-w", "--param", "w=0:1e308:5", "--boundaries"];
+    let mut child = asub().args(args).stdout(Stdio::piped()).stderr(Stdio::piped()).spawn().expect("asub starts");
+    let started = std::time::Instant::now();
+    while child.try_wait().expect("asub runs").is_none() {
+        if started.elapsed() > std::time::Duration::from_secs(60) {
+            child.kill().ok();
+            child.wait().ok();
+            panic!("still running after 60 s");
+        }
+        std::thread::sleep(std::time::Duration::from_millis(50));
+    }
+    let out = child.wait_with_output().expect("asub runs");
+    assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
+    let stdout = String::from_utf8_lossy(&out.stdout);
+    let row = stdout.lines().nth(1).unwrap_or_else(|| panic!("no boundary: {stdout}"));
+    let cells: Vec<f64> = row.split(',').map(|x| x.parse().unwrap()).collect();
+    assert!(cells[1] - cells[0] <= 1e-4 && cells[0] < 0.5 && 0.5 <= cells[1] + 1e-4, "{stdout}");
+}
+
 /// A mask too long for one argument (Linux takes 128 KiB) comes from a file; the file's problems
 /// are named in one line.
 #[test]

@@ -3,10 +3,14 @@
 //! Input: 1 to 4 numbers a line, `#` comments and blank lines skipped, a UTF-8 byte order mark at
 //! the very start ignored. Output: one point a line in the shortest text that reads back as the
 //! same `f64`, streamed through a buffer, so that memory holds the refined points and not also
-//! their text.
+//! their text. Exact values (`sweep`'s) past the range of an `f64` are written to 17 digits from
+//! the exact value ([`format_rational`]).
 
 use super::args::shown;
 use super::Failure;
+use num_bigint::BigUint;
+use num_rational::BigRational;
+use num_traits::{Signed, ToPrimitive, Zero};
 use std::io::{BufRead, Write};
 
 /// The byte order mark some editors write at the start of a UTF-8 file.
@@ -63,6 +67,50 @@ pub(super) fn format_f64(x: f64, out: &mut impl Write) -> std::io::Result<()> {
     }
 }
 
+/// The exact `q` as [`format_f64`] writes its nearest `f64`, unless that `f64` does not hold `q`
+/// to 17 digits (`q` past the range of an `f64`, where it is infinite, zero or subnormal): then
+/// `q` rounded to 17 significant digits from its exact value, in exponent form (`2.5e399`), never
+/// `inf` or `NaN`.
+pub(super) fn format_rational(q: &BigRational, out: &mut impl Write) -> std::io::Result<()> {
+    let nearest = q.to_f64().unwrap_or(f64::NAN);
+    if nearest.is_normal() || (nearest == 0.0 && q.is_zero()) {
+        format_f64(nearest, out)
+    } else {
+        out.write_all(scientific(q, 17).as_bytes())
+    }
+}
+
+/// `q` (nonzero) rounded to `digits` significant digits (half away from zero), in exponent form
+/// with trailing zeros dropped: `-1.25e-400`.
+fn scientific(q: &BigRational, digits: u32) -> String {
+    let (n, d) = (q.numer().magnitude(), q.denom().magnitude());
+    let ten = BigUint::from(10u32);
+    // 10^e <= n / d < 10^(e + 1): the digit counts give e or e - 1.
+    let length = |x: &BigUint| x.to_string().len() as i64;
+    let mut e = length(n) - length(d);
+    let at_least = |e: i64| n * ten.pow(e.min(0).unsigned_abs() as u32) >= d * ten.pow(e.max(0) as u32);
+    if !at_least(e) {
+        e -= 1;
+    }
+    // m = round(n / d * 10^(digits - 1 - e)), digits digits (or digits + 1 when it rounds up to 10^digits).
+    let shift = i64::from(digits) - 1 - e;
+    let (num, den) = (n * ten.pow(shift.max(0) as u32), d * ten.pow(shift.min(0).unsigned_abs() as u32));
+    let mut m = (num * 2u32 + &den) / (den * 2u32);
+    if m >= ten.pow(digits) {
+        m /= 10u32;
+        e += 1;
+    }
+    let text = m.to_string();
+    let (head, tail) = text.split_at(1);
+    let tail = tail.trim_end_matches('0');
+    let sign = if q.is_negative() { "-" } else { "" };
+    if tail.is_empty() {
+        format!("{sign}{head}e{e}")
+    } else {
+        format!("{sign}{head}.{tail}e{e}")
+    }
+}
+
 /// Writes `coords` as CSV, `dim` numbers a line.
 pub(super) fn write_points(coords: &[f64], dim: usize, out: &mut impl Write) -> std::io::Result<()> {
     for point in coords.chunks_exact(dim) {
@@ -75,4 +123,42 @@ pub(super) fn write_points(coords: &[f64], dim: usize, out: &mut impl Write) -> 
         out.write_all(b"\n")?;
     }
     Ok(())
+}
+
+#[cfg(test)]
+mod tests {
+    use super::*;
+    use num_bigint::BigInt;
+
+    fn text(q: &BigRational) -> String {
+        let mut out = Vec::new();
+        format_rational(q, &mut out).unwrap();
+        String::from_utf8(out).unwrap()
+    }
+
+    fn power(exponent: u32) -> BigRational {
+        BigRational::from_integer(BigInt::from(10u32).pow(exponent))
+    }
+
+    #[test]
+    fn values_past_an_f64_are_written_from_the_exact_value() {
+        let q = |n: i64, d: i64| BigRational::new(n.into(), d.into());
+        // Within the range of an f64: its shortest text, as before.
+        assert_eq!(text(&q(1, 16)), "0.0625");
+        assert_eq!(text(&q(0, 1)), "0");
+        assert_eq!(text(&(power(300) * q(5, 2))), "2.5e300");
+        // Past it: 17 significant digits, never inf, NaN or 0.
+        assert_eq!(text(&power(400)), "1e400");
+        assert_eq!(text(&-(power(400) * q(5, 2))), "-2.5e400");
+        assert_eq!(text(&(power(400) / q(3, 1))), "3.3333333333333333e399");
+        assert_eq!(text(&(power(400) * q(2, 3))), "6.6666666666666667e399");
+        assert_eq!(text(&(q(1, 1) / power(400))), "1e-400");
+        assert_eq!(text(&(q(-2, 3) / power(400))), "-6.6666666666666667e-401");
+        // Subnormal: the digits an f64 has no room for.
+        assert_eq!(text(&(q(1, 3) / power(310))), "3.3333333333333333e-311");
+        // Rounding up to the next power of ten.
+        let nines = BigRational::from_integer(BigInt::from(10u32).pow(400) - 1);
+        assert_eq!(text(&nines), "1e400");
+        assert_eq!(text(&(&nines / power(800))), "1e-400");
+    }
 }

@@ -2,10 +2,10 @@
 //! with `--boundaries` where the certified class changes.
 
 use super::args::{shown, Args};
-use super::csv::format_f64;
+use super::csv::{format_f64, format_rational};
 use super::mask::{named, user_mask};
 use super::Failure;
-use asub::{boundaries, sweep, BoundaryReport, ParametricMask};
+use asub::{boundaries, sweep, Boundary, ParametricMask, BOUNDARY_TOLERANCE, MAX_BISECTION_STEPS};
 use num_rational::BigRational;
 use std::io::Write;
 
@@ -43,6 +43,25 @@ fn cell(x: Option<f64>, out: &mut impl Write) -> std::io::Result<()> {
     }
 }
 
+/// Says on stderr that the bracket of `b` is wider than the tolerance: its bisection used its
+/// [`MAX_BISECTION_STEPS`] first (the line in the CSV is the bracket found). The output is not
+/// stopped when stderr cannot be written.
+fn note_wide(b: &Boundary) {
+    let text = |q: &BigRational| {
+        let mut bytes = Vec::new();
+        let _ = format_rational(q, &mut bytes);
+        String::from_utf8_lossy(&bytes).into_owned()
+    };
+    let _ = writeln!(
+        std::io::stderr(),
+        "asub sweep: the class changes between {} and {}, a bracket {} wide: wider than {BOUNDARY_TOLERANCE}, \
+         because the bisection stops after {MAX_BISECTION_STEPS} analyses",
+        text(&b.low),
+        text(&b.high),
+        text(&b.width()),
+    );
+}
+
 /// Computes the sweep of `--mask` over `--param NAME=LO:HI:COUNT` and writes it as CSV.
 pub(super) fn sweep_csv(args: &Args, out: &mut impl Write) -> Result<(), Failure> {
     let text = args.mask.as_deref().ok_or_else(|| Failure::Input("missing --mask \"p_K,...\"".into()))?;
@@ -52,17 +71,19 @@ pub(super) fn sweep_csv(args: &Args, out: &mut impl Write) -> Result<(), Failure
     if args.boundaries {
         writeln!(out, "low,high,below,above")?;
         for b in boundaries(&mask, &rows) {
-            let report = BoundaryReport::new(&b);
-            format_f64(report.low_f64, out)?;
+            format_rational(&b.low, out)?;
             out.write_all(b",")?;
-            format_f64(report.high_f64, out)?;
+            format_rational(&b.high, out)?;
             writeln!(out, ",{},{}", b.below, b.above)?;
+            if !b.within_tolerance() {
+                note_wide(&b);
+            }
         }
         return Ok(());
     }
     writeln!(out, "{},holder_lower,holder_upper,sobolev,class", csv_field(&name))?;
     for row in &rows {
-        format_f64(row.value_f64(), out)?;
+        format_rational(&row.value, out)?;
         for x in [row.holder_lower, row.holder_upper, row.sobolev] {
             out.write_all(b",")?;
             cell(x, out)?;

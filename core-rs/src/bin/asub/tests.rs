@@ -151,6 +151,38 @@ fn sweep_prints_one_csv_line_per_value() {
 }
 
 #[test]
+fn sweep_values_past_an_f64_are_printed_not_inf() {
+    // w, 1, 1 - w: one sum rule, C^0 for 0 < w < 1; cheap to analyse at any value.
+    let csv = cli(&["sweep", "--arity", "2", "--mask", "w,1,1-w", "--param", "w=0:1e400:4"], "").unwrap();
+    let values: Vec<&str> = csv.lines().skip(1).map(|l| l.split(',').next().unwrap()).collect();
+    assert_eq!(values, ["0", "3.3333333333333333e399", "6.6666666666666667e399", "1e400"], "{csv}");
+    let csv = cli(&["sweep", "--arity", "2", "--mask", "w,1,1-w", "--param", "w=-1e-400:1e-400:3"], "").unwrap();
+    let values: Vec<&str> = csv.lines().skip(1).map(|l| l.split(',').next().unwrap()).collect();
+    assert_eq!(values, ["-1e-400", "0", "1e-400"], "{csv}");
+    for text in [&csv, &cli(&["sweep", "-a", "2", "--mask", "w,1,1-w", "--param", "w=1e400:2e400:5"], "").unwrap()] {
+        assert!(!text.contains("inf") && !text.contains("NaN"), "{text}");
+    }
+}
+
+#[test]
+fn a_boundary_over_a_huge_range_is_found_in_few_steps() {
+    // The class changes at w = 1 (C^0 below): the rows are 1/2 and 2.5e307 apart.
+    let b = cli(&["sweep", "-a", "2", "--mask", "w,1,1-w", "--param", "w=1/2:1e308:5", "--boundaries"], "").unwrap();
+    let rows: Vec<&str> = b.lines().collect();
+    assert_eq!(rows.len(), 2, "{b}");
+    let cells: Vec<f64> = rows[1].split(',').map(|x| x.parse().unwrap()).collect();
+    assert!(cells[1] - cells[0] <= 1e-4 && cells[0] < 1.0 && 1.0 <= cells[1], "{b}");
+    assert_eq!((cells[2], cells[3]), (0.0, -1.0));
+    // Beyond the range of an f64 the bracket's ends are printed as numbers too.
+    // (The class changes at w = 1e399, too far out to bracket to 1e-4 in MAX_BISECTION_STEPS.)
+    let mask = "w*1e-399,1,1-w*1e-399";
+    let far = cli(&["sweep", "-a", "2", "--mask", mask, "--param", "w=5e398:1e400:3", "--boundaries"], "").unwrap();
+    let row = far.lines().nth(1).unwrap_or_default();
+    assert!(row.ends_with(",0,-1") && row.matches("e398,").count() + row.matches("e399,").count() == 2, "{far}");
+    assert!(!far.contains("inf") && !far.contains("NaN"), "{far}");
+}
+
+#[test]
 fn presets_are_listed_as_json() {
     let v: serde_json::Value = serde_json::from_str(&cli(&["presets"], "").unwrap()).unwrap();
     let list = v.as_array().unwrap();
