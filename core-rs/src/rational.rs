@@ -43,7 +43,7 @@ pub fn parse_rational(text: &str) -> Result<BigRational> {
         return Err(bad("empty text"));
     }
     if s.len() > MAX_TEXT {
-        return Err(bad("too many characters"));
+        return Err(bad(&format!("more than {MAX_TEXT} characters")));
     }
     if let Some((n, d)) = s.split_once('/') {
         let num = parse_decimal(n).ok_or_else(|| bad("not a number before '/'"))?;
@@ -144,7 +144,8 @@ mod tests {
         for s in ["", "abc", "1/0", "1/", "/2", "--1", "1e", "1e999999", "0x10", ".", "NaN", "inf", "1,5"] {
             assert!(parse_rational(s).is_err(), "{s:?}");
         }
-        assert!(parse_rational(&"9".repeat(500)).is_err());
+        let e = parse_rational(&"9".repeat(500)).unwrap_err().to_string();
+        assert!(e.starts_with("invalid mask: more than 200 characters in coefficient"), "{e}");
     }
 
     #[test]

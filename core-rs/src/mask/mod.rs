@@ -67,7 +67,12 @@ impl Mask {
             });
         }
         if first.unsigned_abs() > (MAX_MASK_LEN as u64) * 2 {
-            return Err(Error::InvalidMask { reason: format!("first index {first} is too far from 0") });
+            return Err(Error::InvalidMask {
+                reason: format!(
+                    "first index {first} is too far from 0: it may be from -{max} to {max}",
+                    max = (MAX_MASK_LEN as u64) * 2
+                ),
+            });
         }
         if coefficients.iter().all(Zero::is_zero) {
             return Err(Error::InvalidMask { reason: "all coefficients are zero".into() });

@@ -114,7 +114,12 @@ impl ParametricMask {
         }
         let first = first.unwrap_or_else(|| Mask::centred_first(coefficients.len()));
         if first.unsigned_abs() > (MAX_MASK_LEN as u64) * 2 {
-            return Err(Error::InvalidMask { reason: format!("first index {first} is too far from 0") });
+            return Err(Error::InvalidMask {
+                reason: format!(
+                    "first index {first} is too far from 0: it may be from -{max} to {max}",
+                    max = (MAX_MASK_LEN as u64) * 2
+                ),
+            });
         }
         Ok(ParametricMask { arity, first, coefficients, parameter: parameter.map(|(name, _)| name), decimal })
     }
@@ -160,9 +165,18 @@ impl ParametricMask {
                 let bits = self.coefficients.iter().map(Polynomial::bits).max().unwrap_or(0);
                 // p(w) = sum c_i w^i: its integers have at most bits(c) + d bits(w) + log2(d + 1) bits.
                 if bits + degree * rational_bits(w) > 2 * MAX_BITS {
+                    // The most bits of w's numerator and denominator that keep within the bound.
+                    let most = (2 * MAX_BITS).saturating_sub(bits) / degree.max(1);
                     return Err(Error::OutOfRange {
                         what: "parameter value",
-                        detail: format!("{name} = {w} is too large a fraction for coefficients of degree {degree}"),
+                        detail: format!(
+                            "{name} = {} is too large a fraction for coefficients of degree {degree}: its numerator \
+                             or denominator has {} bits, at most {most} allowed at this degree (the coefficients' \
+                             values are kept within {} bits)",
+                            cut_value(w),
+                            rational_bits(w),
+                            2 * MAX_BITS
+                        ),
                     });
                 }
                 Ok(self.coefficients.iter().map(|p| p.at(w)).collect())
@@ -182,6 +196,15 @@ impl ParametricMask {
             }
         }
         Ok(Evaluated { mask: Mask::new(self.arity, self.first, values)?, snapped: None })
+    }
+}
+
+/// `w` as `num/den`, or, when that is longer than 40 characters, its first 40 and its length.
+fn cut_value(w: &BigRational) -> String {
+    let text = w.to_string();
+    match text.get(..40) {
+        Some(head) if text.len() > 40 => format!("{head}... ({} characters)", text.len()),
+        _ => text,
     }
 }
 
@@ -261,6 +284,20 @@ mod tests {
         // Huge values with high degrees are refused, not worked through.
         let m = ParametricMask::parse(2, "w^32, 2 - 2*w^32, w^32", None).unwrap();
         let huge = parse_value("w", &format!("1/{}", "7".repeat(100))).unwrap();
-        assert!(m.at(Some(&huge)).unwrap_err().to_string().contains("too large"));
+        let e = m.at(Some(&huge)).unwrap_err().to_string();
+        assert!(e.contains("too large") && e.contains("has 332 bits, at most 255 allowed at this degree"), "{e}");
+        // The value is cut in the message, its length given.
+        assert!(e.contains(&format!("w = 1/{}... (102 characters)", "7".repeat(38))), "{e}");
+    }
+
+    #[test]
+    fn the_first_index_names_its_range() {
+        assert!(ParametricMask::parse(2, "1, 1", Some(40_000)).is_ok());
+        for first in [40_001, -40_001, i64::MIN] {
+            let e = ParametricMask::parse(2, "1, 1", Some(first)).unwrap_err().to_string();
+            assert!(e.ends_with(&format!("first index {first} is too far from 0: it may be from -40000 to 40000")));
+            let e = Mask::new(2, first, vec![q(1, 1), q(1, 1)]).unwrap_err().to_string();
+            assert!(e.ends_with("it may be from -40000 to 40000"), "{e}");
+        }
     }
 }
