@@ -81,6 +81,18 @@ fn version_prints_the_name_and_version() {
 }
 
 #[test]
+fn a_number_out_of_range_is_refused_with_the_range() {
+    let line = refused(&["mask", "--points", "99999999999", "--arity", "3"], b"");
+    assert_eq!(
+        line,
+        "asub: --points expects a non-negative integer (an odd number from 3 to 11 or an even number from 2 to 12), \
+         got \"99999999999\"\n"
+    );
+    let line = refused(&["analyze", "--arity", "3", "--mask", "1,2,1", "--first", "100000"], b"");
+    assert_eq!(line, "asub: invalid mask: first index 100000 is too far from 0: it may be from -40000 to 40000\n");
+}
+
+#[test]
 fn a_refinement_the_machine_cannot_hold_is_refused_whatever_the_budget() {
     let line = refused(
         &["refine", "--points", "3", "--arity", "3", "--levels", "20", "--budget", &u64::MAX.to_string()],

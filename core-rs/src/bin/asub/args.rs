@@ -78,12 +78,26 @@ fn text_of(value: std::ffi::OsString) -> String {
     value.to_string_lossy().into_owned()
 }
 
+/// What a numeric flag accepts, said when its value cannot be read (a value read but refused,
+/// such as `--points 13`, is refused by the core with the same range).
+fn allowed(flag: &str) -> String {
+    match flag {
+        "points" => "an odd number from 3 to 11 or an even number from 2 to 12".into(),
+        "arity" => format!("from 2 to {}", asub::MAX_ARITY),
+        "levels" => format!("from 0 to {}", u32::MAX),
+        _ => format!("from 0 to {}", u64::MAX),
+    }
+}
+
 fn parse_number<T: std::str::FromStr>(flag: &str, value: std::ffi::OsString) -> Result<T, Failure> {
     let text = text_of(value);
-    text.trim()
-        .parse()
-        .map_err(|_| Failure::Input(format!("--{flag} expects a non-negative integer, got {}", shown(&text))))
+    text.trim().parse().map_err(|_| {
+        Failure::Input(format!("--{flag} expects a non-negative integer ({}), got {}", allowed(flag), shown(&text)))
+    })
 }
+
+/// The farthest `--first` may be from 0 either way (as the core checks it).
+const MAX_FIRST: u64 = 2 * asub::MAX_MASK_LEN as u64;
 
 /// The message of a command-line error, its tokens cut like [`shown`].
 pub(super) fn lexopt_message(error: lexopt::Error) -> String {
@@ -136,9 +150,10 @@ pub(super) fn parse_args(parser: &mut lexopt::Parser) -> Result<Args, Failure> {
             Long("first") => {
                 let text = text_of(value(parser)?);
                 let first = text.trim().parse();
-                args.first = Some(
-                    first.map_err(|_| Failure::Input(format!("--first expects an integer, got {}", shown(&text))))?,
-                );
+                args.first = Some(first.map_err(|_| {
+                    let range = format!("from -{MAX_FIRST} to {MAX_FIRST}");
+                    Failure::Input(format!("--first expects an integer ({range}), got {}", shown(&text)))
+                })?);
             }
             Long("param") => args.param = Some(text_of(value(parser)?)),
             Long("boundaries") => args.boundaries = true,

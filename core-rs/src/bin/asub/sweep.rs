@@ -5,7 +5,10 @@ use super::args::{shown, Args};
 use super::csv::{format_f64, format_rational};
 use super::mask::{named, user_mask};
 use super::Failure;
-use asub::{boundaries, sweep, Boundary, ParametricMask, BOUNDARY_TOLERANCE, MAX_BISECTION_STEPS};
+use asub::{
+    boundaries, sweep, Boundary, ParametricMask, BOUNDARY_TOLERANCE, MAX_BISECTION_STEPS, MAX_SWEEP_COUNT,
+    MIN_SWEEP_COUNT,
+};
 use num_rational::BigRational;
 use std::io::Write;
 
@@ -28,10 +31,10 @@ fn sweep_range(args: &Args, mask: &ParametricMask) -> Result<(String, BigRationa
     let [lo, hi, count] = parts[..] else {
         return Err(Failure::Input(format!("--param expects {name}=LO:HI:COUNT, got {}", shown(given))));
     };
-    let count: usize = count
-        .trim()
-        .parse()
-        .map_err(|_| Failure::Input(format!("COUNT must be a whole number, got {}", shown(count))))?;
+    let count: usize = count.trim().parse().map_err(|_| {
+        let range = format!("from {MIN_SWEEP_COUNT} to {MAX_SWEEP_COUNT}");
+        Failure::Input(format!("COUNT must be a whole number {range}, got {}", shown(count)))
+    })?;
     Ok((name.to_string(), asub::parse_value(name, lo)?, asub::parse_value(name, hi)?, count))
 }
 

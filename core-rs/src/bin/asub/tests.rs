@@ -183,6 +183,51 @@ fn a_boundary_over_a_huge_range_is_found_in_few_steps() {
 }
 
 #[test]
+fn numbers_out_of_range_name_the_range() {
+    let tension = "-w, 0, 1/2+w, 1, 1/2+w, 0, -w";
+    for (args, needle) in [
+        (
+            &["mask", "--points", "99999999999", "--arity", "3"][..],
+            "(an odd number from 3 to 11 or an even number from 2 to 12)",
+        ),
+        (&["mask", "--points", "-3", "--arity", "3"], "(an odd number from 3 to 11 or an even number from 2 to 12)"),
+        (
+            &["mask", "--points", "3", "--arity", "99999999999"],
+            "--arity expects a non-negative integer (from 2 to 1001)",
+        ),
+        (
+            &["refine", "-n", "3", "-a", "3", "-l", "4294967296"],
+            "--levels expects a non-negative integer (from 0 to 4294967295)",
+        ),
+        (
+            &["refine", "-n", "3", "-a", "3", "-l", "1", "--budget", "18446744073709551616"],
+            "(from 0 to 18446744073709551615)",
+        ),
+        (
+            &["analyze", "-n", "3", "-a", "3", "--budget-ms", "1e3"],
+            "--budget-ms expects a non-negative integer (from 0 to",
+        ),
+        (
+            &["analyze", "-a", "3", "--mask", "1,2,1", "--first", "99999999999999999999"],
+            "integer (from -40000 to 40000)",
+        ),
+        (
+            &["analyze", "-a", "3", "--mask", "1,2,1", "--first", "100000"],
+            "too far from 0: it may be from -40000 to 40000",
+        ),
+        (
+            &["sweep", "-a", "2", "--mask", tension, "--param", "w=0:1:99999999999999999999"],
+            "whole number from 2 to 10000",
+        ),
+        (&["analyze", "-a", "2", "--mask", "w^32, 2-2*w^32, w^32", "--param", "w=1e300"], "at most 255 allowed"),
+    ] {
+        let e = cli(args, SQUARE).unwrap_err();
+        assert!(e.contains(needle), "{args:?}: {e}");
+        assert!(e.len() < 300, "{args:?}: {e}");
+    }
+}
+
+#[test]
 fn presets_are_listed_as_json() {
     let v: serde_json::Value = serde_json::from_str(&cli(&["presets"], "").unwrap()).unwrap();
     let list = v.as_array().unwrap();
