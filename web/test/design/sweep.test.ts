@@ -1,9 +1,24 @@
 import { describe, expect, it } from 'vitest';
-import { equalSteps, rationalText, readRational } from '../../src/design/sweep/rational';
+import {
+  compare,
+  equalSteps,
+  type Rational,
+  rational,
+  rationalText,
+  readRational,
+} from '../../src/design/sweep/rational';
 import { SweepClient, type SweepWorkerLike } from '../../src/design/sweep/sweep-client';
 import { classRegions } from '../../src/design/sweep/sweep-plot';
 import type { FromSweepWorker, SweepRequest } from '../../src/design/sweep/sweep-protocol';
-import { type Analyser, runSweep, sweepProblem } from '../../src/design/sweep/sweep-run';
+import {
+  type Analyser,
+  bisectionPoint,
+  locateBoundary,
+  MAX_BISECTION_STEPS,
+  runSweep,
+  type SweepPoint,
+  sweepProblem,
+} from '../../src/design/sweep/sweep-run';
 
 describe('exact parameter values', () => {
   it('reads integers, fractions, decimals and e-notation exactly', () => {
@@ -76,6 +91,62 @@ describe('the sweep', () => {
   });
 });
 
+describe('the bisection of a class boundary', () => {
+  /** Exact values of any length (readRational takes 100 characters, what a person types). */
+  const q = (text: string): Rational => {
+    const [n, d = '1'] = text.split('/');
+    return /^-?\d+$/.test(n) && /^\d+$/.test(d) ? rational(BigInt(n), BigInt(d)) : readRational(text)!;
+  };
+  /** A class that changes exactly at `at` (1 below, 0 from it on), and the values it was asked. */
+  function located(at: string, lo: string, hi: string) {
+    const tried: string[] = [];
+    const analyse: Analyser = (value) => {
+      tried.push(value);
+      const c = compare(q(value), q(at)) < 0 ? 1 : 0;
+      return { holderLower: 1, holderUpper: 1, sobolev: 1, continuity: c, label: '', error: null };
+    };
+    const side = (value: string, continuity: number): SweepPoint => ({ ...analyse(value), value, x: 0, continuity });
+    const [below, above] = [side(lo, 1), side(hi, 0)];
+    tried.length = 0;
+    const b = locateBoundary(analyse, below, above, q(lo), q(hi));
+    const brackets = compare(q(b.low), q(at)) < 0 && compare(q(at), q(b.high)) <= 0;
+    return { b, tried: tried.length, brackets };
+  }
+
+  it('splits a range over many powers of two by magnitude, as the core does (tens of steps, not a thousand)', () => {
+    // The 4-point scheme's boundary near w = 0.19 between w = 0 and 2.5e307: about 1040 halvings.
+    let r = located('0.19273', '0', '2.5e307');
+    expect(r.b.withinTolerance && r.brackets).toBe(true);
+    expect(r.tried).toBeLessThanOrEqual(30);
+    r = located('-0.19273', '-2.5e307', '0');
+    expect(r.b.withinTolerance && r.brackets && r.tried <= 30).toBe(true);
+    r = located('3/7', '-2.5e307', '2.5e307');
+    expect(r.b.withinTolerance && r.brackets && r.tried <= 32).toBe(true);
+    r = located('1000000000000.3333', '0', '2.5e307');
+    expect(r.b.withinTolerance && r.brackets && r.tried <= MAX_BISECTION_STEPS).toBe(true);
+    // Within a factor 4 the midpoint is kept: the same steps as plain halving.
+    r = located('0.19273', '1/8', '1/4');
+    expect([r.b.low, r.b.high, r.tried]).toEqual(['3157/16384', '1579/8192', 11]);
+  });
+
+  it('stops after MAX_BISECTION_STEPS values and says the bracket is wider than 1e-4', () => {
+    const r = located(`3${'0'.repeat(300)}1/3`, '0', `4${'0'.repeat(301)}`);
+    expect(r.tried).toBe(MAX_BISECTION_STEPS);
+    expect(r.b.withinTolerance).toBe(false);
+    expect(r.brackets).toBe(true);
+    for (const [lo, hi] of [
+      ['0', '1'],
+      ['-1', '0'],
+      ['0', '5'],
+      ['-5', '0'],
+      ['-5', '7'],
+    ]) {
+      const m = bisectionPoint(q(lo), q(hi));
+      expect(compare(q(lo), m) < 0 && compare(m, q(hi)) < 0).toBe(true);
+    }
+  });
+});
+
 /** A worker that records what it is sent and lets the test answer. */
 class FakeWorker implements SweepWorkerLike {
   sent: SweepRequest[] = [];
@@ -131,7 +202,8 @@ describe('the sweep protocol', () => {
     expect(w.sent[0]).toMatchObject({ type: 'sweep', ...JOB });
     w.say({ type: 'ready' });
     w.say({ type: 'point', id, point: POINT, done: 1, total: 3 });
-    w.say({ type: 'boundary', id, boundary: { low: '0', high: '1/10000', lowX: 0, highX: 1e-4, below: 0, above: 1 } });
+    const boundary = { low: '0', high: '1/10000', lowX: 0, highX: 1e-4, below: 0, above: 1, withinTolerance: true };
+    w.say({ type: 'boundary', id, boundary });
     w.say({ type: 'done', id, valuesMs: 4, ms: 5 });
     expect(log).toEqual(['point 1/3', 'boundary 0', 'done']);
     expect(client.running).toBe(false);
@@ -192,7 +264,9 @@ describe('the class regions of the plot', () => {
       lo: 0,
       hi: 1,
       points: [pt(0, 0), pt(0.25, 1), pt(0.5, 1), pt(0.75, 2), pt(1, 2)],
-      boundaries: [{ low: '1/10', high: '1001/10000', lowX: 0.1, highX: 0.1001, below: 0, above: 1 }],
+      boundaries: [
+        { low: '1/10', high: '1001/10000', lowX: 0.1, highX: 0.1001, below: 0, above: 1, withinTolerance: true },
+      ],
       references: [],
       current: null,
       name: 'w',

@@ -54,6 +54,7 @@ export function readRational(text: string): Rational | null {
 export const add = (a: Rational, b: Rational): Rational => rational(a.n * b.d + b.n * a.d, a.d * b.d);
 export const sub = (a: Rational, b: Rational): Rational => rational(a.n * b.d - b.n * a.d, a.d * b.d);
 export const scale = (a: Rational, p: bigint, q: bigint): Rational => rational(a.n * p, a.d * q);
+export const negate = (a: Rational): Rational => ({ n: -a.n, d: a.d });
 export const compare = (a: Rational, b: Rational): number => {
   const x = a.n * b.d - b.n * a.d;
   return x < 0n ? -1 : x > 0n ? 1 : 0;

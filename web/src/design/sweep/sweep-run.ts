@@ -1,10 +1,22 @@
 // The smoothness sweep itself, as plain computation over an analyser: the certified analysis at
 // `count` equal exact steps of the parameter, then each change of the certified class between two
-// neighbours bisected (exactly) until the interval holding it is at most 1e-4 wide. Runs in the
-// sweep worker; a test gives it a stand-in analyser.
+// neighbours bisected (exactly) until the interval holding it is at most 1e-4 wide, or 64 values
+// were analysed (as the core's `boundaries` does: a range over many powers of two is split by
+// magnitude first). Runs in the sweep worker; a test gives it a stand-in analyser.
 
 import { formatCount } from '../../ui/format';
-import { add, compare, equalSteps, type Rational, rational, rationalText, scale, sub, toNumber } from './rational';
+import {
+  add,
+  compare,
+  equalSteps,
+  negate,
+  type Rational,
+  rational,
+  rationalText,
+  scale,
+  sub,
+  toNumber,
+} from './rational';
 
 /** Most values of one sweep, and fewest. */
 export const MAX_SWEEP_COUNT = 10_000;
@@ -12,6 +24,11 @@ export const MIN_SWEEP_COUNT = 2;
 const MAX_COUNT_TEXT = formatCount(MAX_SWEEP_COUNT);
 /** Width to which a class boundary is located. */
 export const BOUNDARY_WIDTH = rational(1n, 10_000n);
+/**
+ * Most values analysed to locate one boundary (the core's MAX_BISECTION_STEPS): enough for 1e-4
+ * anywhere up to about 1e12; a boundary farther out keeps the bracket these steps leave.
+ */
+export const MAX_BISECTION_STEPS = 64;
 
 /** The analysis at one parameter value, as the plot needs it. */
 export interface SweepPoint {
@@ -30,7 +47,7 @@ export interface SweepPoint {
   readonly error: string | null;
 }
 
-/** A change of the certified class inside [low, high] (exact ends, high - low <= 1e-4). */
+/** A change of the certified class inside [low, high] (exact ends, high - low <= 1e-4 unless withinTolerance says). */
 export interface SweepBoundary {
   readonly low: string;
   readonly high: string;
@@ -39,6 +56,8 @@ export interface SweepBoundary {
   /** Certified continuity at `low` and at `high`. */
   readonly below: number;
   readonly above: number;
+  /** Whether high - low is at most 1e-4 (false when MAX_BISECTION_STEPS ran out first). */
+  readonly withinTolerance: boolean;
 }
 
 /** What the analyser does at one exact value (the text is what the core reads). */
@@ -59,8 +78,8 @@ function pointAt(analyse: Analyser, v: Rational): SweepPoint {
 /** The class change between `lo` and `hi` (neighbours with different continuity), bisected. */
 export function locateBoundary(analyse: Analyser, lo: SweepPoint, hi: SweepPoint, loV: Rational, hiV: Rational) {
   let [a, b, ca, cb] = [loV, hiV, lo.continuity, hi.continuity];
-  while (compare(sub(b, a), BOUNDARY_WIDTH) > 0) {
-    const mid = scale(add(a, b), 1n, 2n);
+  for (let step = 0; step < MAX_BISECTION_STEPS && compare(sub(b, a), BOUNDARY_WIDTH) > 0; step++) {
+    const mid = bisectionPoint(a, b);
     const c = pointAt(analyse, mid).continuity;
     // Keep the half whose ends still differ (the side of `a` first: the lowest change is found).
     if (c !== ca) [b, cb] = [mid, c];
@@ -73,8 +92,41 @@ export function locateBoundary(analyse: Analyser, lo: SweepPoint, hi: SweepPoint
     highX: toNumber(b),
     below: ca,
     above: cb,
+    withinTolerance: compare(sub(b, a), BOUNDARY_WIDTH) <= 0,
   };
   return boundary;
+}
+
+const ONE = rational(1n, 1n);
+const FOUR = rational(4n, 1n);
+const bits = (x: bigint): number => (x === 0n ? 0 : x.toString(2).length);
+
+/** floor(log2 q) for q >= 1. */
+function floorLog2(q: Rational): number {
+  const e = Math.max(bits(q.n) - bits(q.d), 0);
+  return q.n >= q.d << BigInt(e) ? e : Math.max(e - 1, 0);
+}
+
+/**
+ * Where to split [lo, hi] (lo < hi), as the core's sweep does: the midpoint, unless the ends'
+ * magnitudes differ by more than a factor 4 beyond 1, where halving takes a step for each power
+ * of two (a thousand for [0, 1e300]). There it is 0 when the ends have opposite signs, else the
+ * power of two at about the geometric mean of the magnitudes (the smaller taken as at least 1).
+ */
+export function bisectionPoint(lo: Rational, hi: Rational): Rational {
+  if (lo.n < 0n && hi.n > 0n) {
+    if (compare(negate(lo), FOUR) > 0 || compare(hi, FOUR) > 0) return rational(0n, 1n);
+  } else if (hi.n > 0n || lo.n < 0n) {
+    const [near, large] = hi.n > 0n ? [lo, hi] : [negate(hi), negate(lo)];
+    const small = compare(near, ONE) > 0 ? near : ONE;
+    if (compare(large, scale(small, 4n, 1n)) > 0) {
+      // floor(log2) of the two differ by 2 or more: 2^m lies strictly between them.
+      const m = Math.ceil((floorLog2(small) + floorLog2(large)) / 2);
+      const power = rational(1n << BigInt(m), 1n);
+      return hi.n > 0n ? power : negate(power);
+    }
+  }
+  return scale(add(lo, hi), 1n, 2n);
 }
 
 /** Why (lo, hi, count) is not a sweep, or null. */

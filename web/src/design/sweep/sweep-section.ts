@@ -11,7 +11,7 @@ import type { ParameterRange } from '../parameter-range';
 import { readRational, toNumber } from './rational';
 import { createSweepClient, type SweepClient } from './sweep-client';
 import { type SweepPlotData, type SweepReference, sweepPlotSvg } from './sweep-plot';
-import { type SweepBoundary, type SweepPoint, sweepProblem } from './sweep-run';
+import { MAX_BISECTION_STEPS, type SweepBoundary, type SweepPoint, sweepProblem } from './sweep-run';
 
 const PLOT_WIDTH = 320;
 const PLOT_HEIGHT = 220;
@@ -24,7 +24,8 @@ const classWord = (c: number): string => (c < 0 ? 'not C⁰' : `C${'⁰¹²³⁴
 /** A located boundary in words: the classes on either side and the exact interval. */
 const boundaryText = (b: SweepBoundary): string =>
   `${classWord(b.below)} | ${classWord(b.above)} between ${b.low} and ${b.high} ` +
-  `(${b.lowX.toFixed(5)}…${b.highX.toFixed(5)})`;
+  `(${b.lowX.toFixed(5)}…${b.highX.toFixed(5)})` +
+  (b.withinTolerance ? '' : ` (not narrowed to 1e-4: ${MAX_BISECTION_STEPS} values analysed)`);
 
 export class SweepSection {
   readonly el: HTMLElement;
