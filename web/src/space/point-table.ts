@@ -69,11 +69,10 @@ export function createPointTable(onEdit: PointEdit): PointTable {
     body.append(tr);
   }
 
-  /** Writes the latest values into the fields from index `from` on. */
+  /** Writes the latest values into the fields from index `from` on (see tableScale). */
   function fill(from: number): void {
-    for (let k = from; k < inputs.length; k++) {
-      setProp(inputs[k], 'value', formatCoordinate(latest[k]));
-    }
+    const size = tableScale(latest);
+    for (let k = from; k < inputs.length; k++) setProp(inputs[k], 'value', formatCoordinate(latest[k], size));
   }
 
   const liveFill = new Throttle(() => fill(0), LIVE_WRITE_MS);
@@ -141,4 +140,15 @@ class Throttle {
     this.last = performance.now();
     this.job();
   }
+}
+
+/**
+ * The size that rounding in the table's values is relative to: its largest coordinate, at least
+ * 1. The samples of a curve of radius 1000 that lie on a plane of the axes have coordinates like
+ * -2.58e-12 there, 0 to the curve's precision, and read 0 as they do at radius 1.
+ */
+function tableScale(values: ArrayLike<number>): number {
+  let size = 1;
+  for (let k = 0; k < values.length; k++) size = Math.max(size, Math.abs(values[k]));
+  return size;
 }

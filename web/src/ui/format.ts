@@ -15,9 +15,12 @@ export function minusSign(s: string): string {
   return s.replace(/^-/, '\u2212');
 }
 
-/** Six significant digits; rounding residue like sin(pi) = 1.2e-16 shows as 0. */
-export function formatCoordinate(x: number): string {
-  return Math.abs(x) < 1e-12 ? '0' : String(Number(x.toPrecision(6)));
+/**
+ * Six significant digits; rounding residue like sin(pi) = 1.2e-16 shows as 0, below 1e-12 of `size` (the
+ * largest coordinate around it, for a curve of radius 1000 whose zeros round to 1e-12).
+ */
+export function formatCoordinate(x: number, size = 1): string {
+  return Math.abs(x) < 1e-12 * size ? '0' : String(Number(x.toPrecision(6)));
 }
 
 /** The shortest text that reads back as exactly x (JavaScript's own round-trip formatting); -0 is 0. */

@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { formatCount } from '../../src/ui/format';
+import { formatCoordinate, formatCount } from '../../src/ui/format';
 
 describe('formatCount', () => {
   it('writes an integer as en-US does, without the locale data', () => {
@@ -14,5 +14,17 @@ describe('formatCount', () => {
     expect(formatCount(1234.56789)).toBe('1,234.568');
     for (const x of [Number.NaN, Number.POSITIVE_INFINITY, Number.NEGATIVE_INFINITY])
       expect(formatCount(x)).toBe(x.toLocaleString('en-US'));
+  });
+});
+
+describe('formatCoordinate', () => {
+  it('keeps six significant digits and reads rounding residue as 0, relative to the size around it', () => {
+    expect(formatCoordinate(1 / 3)).toBe('0.333333');
+    expect(formatCoordinate(Math.sin(Math.PI))).toBe('0');
+    expect(formatCoordinate(-2.58e-12)).toBe('-2.58e-12');
+    // On a curve of radius 1000 the zeros of its samples round to about 1e-12 of 1000.
+    expect(formatCoordinate(-2.58e-12, 1000)).toBe('0');
+    expect(formatCoordinate(-2.58e-9, 1000)).toBe('-2.58e-9');
+    expect(formatCoordinate(1000 * Math.cos(Math.PI / 2), 1000)).toBe('0');
   });
 });
