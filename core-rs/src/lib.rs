@@ -48,9 +48,9 @@ mod user;
 mod wasm;
 
 pub use analysis::{
-    divided_differences, scaling_function, scaling_function_with_budget, scaling_grid, smoothness, smoothness_within,
-    sobolev_exponent, structure, value_count, Deadline, HolderBounds, JsrBounds, ScalingFunction, ScalingGrid,
-    Smoothness, Structure, Witness, DEFAULT_ANALYSIS_MS, DEFAULT_VALUE_BUDGET,
+    divided_differences, integer_values, scaling_function, scaling_function_with_budget, scaling_grid, smoothness,
+    smoothness_within, sobolev_exponent, structure, value_count, Deadline, HolderBounds, JsrBounds, ScalingFunction,
+    ScalingGrid, Smoothness, Structure, Witness, DEFAULT_ANALYSIS_MS, DEFAULT_VALUE_BUDGET, MAX_INTEGER_VALUES,
 };
 pub use error::{Error, Result};
 pub use mask::{Mask, MaskSteps, MAX_ITERATED_BITS, MAX_MASK_LEN};

@@ -2,10 +2,12 @@
 //! smoothness of its limit (certified bounds), with the linear algebra these need.
 //!
 //! Data flows one way: `budget` <- `linalg` <- `polytope` <- `jsr` <- `difference`, `sobolev` <-
-//! `smoothness`; `structure` and `scaling` only read the mask.
+//! `smoothness`; `structure` and `integer_values` only read the mask, `scaling` reads
+//! `integer_values`.
 
 mod budget;
 mod difference;
+mod integer_values;
 mod jsr;
 mod linalg;
 mod polytope;
@@ -15,6 +17,7 @@ mod sobolev;
 mod structure;
 
 pub use budget::{Deadline, DEFAULT_ANALYSIS_MS};
+pub use integer_values::{integer_values, MAX_INTEGER_VALUES};
 pub use jsr::{JsrBounds, Witness};
 pub use scaling::{
     divided_differences, scaling_function, scaling_function_with_budget, scaling_grid, value_count, ScalingFunction,

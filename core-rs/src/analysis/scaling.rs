@@ -1,22 +1,28 @@
 //! The scaling function `aphi` of a mask, by refining the delta sequence (the cascade
-//! algorithm).
+//! algorithm), sampled exactly on an a-adic grid.
 //!
 //! The paper's last paragraph of Section 2: start from `lambda^(0)_k = delta_{k,0}` and apply
 //! `lambda^(n+1)_i = sum_k p_{i - a k} lambda^(n)_k` `L` times. After `L` levels
-//! `lambda^(L)_i` is nonzero only for `i_min <= i <= i_max` with
-//! `i_min = k_min (a^L - 1)/(a - 1)`, `i_max = k_max (a^L - 1)/(a - 1)`, and
+//! `lambda^(L)_i` is nonzero only for `k_min (a^L - 1)/(a - 1) <= i <= k_max (a^L - 1)/(a - 1)`.
 //!
-//! * for an **interpolatory** mask `lambda^(L)_i = phi(i / a^L)` exactly (up to `f64` rounding):
+//! * For an **interpolatory** mask `lambda^(L)_i = phi(i / a^L)` exactly (up to `f64` rounding):
 //!   `phi(j) = delta_{j,0}` and the two-scale equation `phi(x) = sum_k p_k phi(a x - k)` give
-//!   `phi(i/a^(n+1)) = sum_k p_{i - a k} phi(k/a^n)`;
-//! * for any other mask it is the cascade approximation of `phi` at those points (Daubechies and
-//!   Lagarias 1991), converging when the scheme does.
+//!   `phi(i/a^(n+1)) = sum_k p_{i - a k} phi(k/a^n)`.
+//! * For **any other** mask the cascade alone only approximates `phi` (Daubechies and Lagarias
+//!   1991): at level 1 it is the mask itself, which for Chaikin's `1/4, 3/4, 3/4, 1/4` puts
+//!   `1/4` where the quadratic B-spline is `1/8`. The samples are made exact with the values of
+//!   `phi` at the integers ([`integer_values`]): `phi(i / a^L) = sum_j phi(j) lambda^(L)_{i-j}`.
+//!   Where those are not found (a support of more than [`MAX_INTEGER_VALUES`] integers, or no
+//!   single solution) the samples are the cascade's, and [`ScalingFunction::exact`] is `false`.
 //!
-//! The points `x_j = (i_min + j) / a^L`, `j = 0 .. count - 1`, lie inside the support
-//! `[k_min / (a - 1), k_max / (a - 1)]` of `phi` ([`Mask::support`]); outside them `phi` is zero
-//! (and at the support's ends, which are not a-adic in general, it vanishes for a continuous
-//! `phi`).
+//! The values are at `x_j = (first + j) / a^L`, `j = 0 .. count - 1`, with
+//! `first = k_min (a^L - 1)/(a - 1) + j_0` (`j_0` the first integer with `phi(j_0) != 0`, 0 for an
+//! interpolatory mask), inside the support `[k_min / (a - 1), k_max / (a - 1)]` of `phi`
+//! ([`Mask::support`]); outside them `phi` is zero.
 
+use super::integer_values::integer_values_f64;
+#[cfg(doc)]
+use super::integer_values::{integer_values, MAX_INTEGER_VALUES};
 use crate::error::{Error, Result};
 use crate::mask::Mask;
 
@@ -32,8 +38,12 @@ pub struct ScalingFunction {
     pub levels: u32,
     /// Index `i_min` of the first value: `values[j]` is at `x = (i_min + j) / a^L`.
     pub first_index: i64,
-    /// `lambda^(L)_{i_min}, ..., lambda^(L)_{i_max}`.
+    /// `phi` at `(first_index + j) / a^L`, `j = 0, 1, ...`.
     pub values: Vec<f64>,
+    /// Whether `values` are `phi` at those points (up to `f64` rounding): always for an
+    /// interpolatory mask, and for the others whose [`integer_values`] were found; otherwise
+    /// they are the cascade's approximation `lambda^(L)`.
+    pub exact: bool,
 }
 
 impl ScalingFunction {
@@ -53,24 +63,41 @@ impl ScalingFunction {
     }
 }
 
-/// Number of values `L` levels of `mask` make: `(k_max - k_min)(a^L - 1)/(a - 1) + 1`, or `None`
-/// beyond 128 bits.
+/// Number of values `L` levels of `mask` make: `(k_max - k_min)(a^L - 1)/(a - 1) + 1` for the
+/// cascade, plus `j_1 - j_0` for the integers `j_0 ..= j_1` where `phi(j) != 0` (none for an
+/// interpolatory mask; see [`scaling_function`]), or `None` beyond 128 bits.
 pub fn value_count(mask: &Mask, levels: u32) -> Option<u128> {
+    cascade_count(mask, levels)?.checked_add(integers(mask).1.len() as u128 - 1)
+}
+
+/// The cascade's number of values, `(k_max - k_min)(a^L - 1)/(a - 1) + 1`.
+fn cascade_count(mask: &Mask, levels: u32) -> Option<u128> {
     let a = u128::from(mask.arity());
     let width = u128::try_from(mask.last() - mask.first()).ok()?;
     let power = a.checked_pow(levels)?;
     width.checked_mul((power - 1) / (a - 1))?.checked_add(1)
 }
 
+/// `phi` at the integers as doubles, `(j_0, values)`, and whether they are `phi`'s: the delta
+/// at 0 where [`integer_values`] gives none, which leaves the cascade as it is.
+fn integers(mask: &Mask) -> (i64, Vec<f64>, bool) {
+    match integer_values_f64(mask) {
+        Some((first, values)) => (first, values, true),
+        None => (0, vec![1.0], false),
+    }
+}
+
 /// Where the values of [`scaling_function`] lie: value `j` is at `x_j = (first + j) / scale`.
 #[derive(Clone, Copy, Debug, PartialEq)]
 pub struct ScalingGrid {
-    /// `i_min = k_min (a^L - 1) / (a - 1)`, the index of the first value.
+    /// `k_min (a^L - 1) / (a - 1) + j_0`, the index of the first value.
     pub first: f64,
     /// `a^L`, the number of grid points per unit.
     pub scale: f64,
-    /// The number of values, `(k_max - k_min)(a^L - 1)/(a - 1) + 1`.
+    /// The number of values, [`value_count`].
     pub count: u64,
+    /// [`ScalingFunction::exact`].
+    pub exact: bool,
 }
 
 /// The grid of `scaling_function(mask, levels)` without computing it; refuses, like it, more
@@ -81,8 +108,9 @@ pub fn scaling_grid(mask: &Mask, levels: u32) -> Result<ScalingGrid> {
     let count = requested.filter(|&c| c <= u128::from(budget)).ok_or(Error::OverBudget { requested, budget })?;
     let a = f64::from(mask.arity());
     let scale = a.powi(levels as i32);
-    let first = mask.first() as f64 * (scale - 1.0) / (a - 1.0);
-    Ok(ScalingGrid { first, scale, count: count as u64 })
+    let (j0, _, exact) = integers(mask);
+    let first = mask.first() as f64 * (scale - 1.0) / (a - 1.0) + j0 as f64;
+    Ok(ScalingGrid { first, scale, count: count as u64, exact })
 }
 
 /// `phi` at `i / a^L` with the default budget of [`DEFAULT_VALUE_BUDGET`] values.
@@ -90,8 +118,8 @@ pub fn scaling_function(mask: &Mask, levels: u32) -> Result<ScalingFunction> {
     scaling_function_with_budget(mask, levels, DEFAULT_VALUE_BUDGET)
 }
 
-/// `phi` at `i / a^L` by `L` levels of the cascade; refuses, before allocating, more than
-/// `budget` values.
+/// `phi` at `i / a^L` by `L` levels of the cascade, convolved with `phi` at the integers (see
+/// the module's documentation); refuses, before allocating, more than `budget` values.
 pub fn scaling_function_with_budget(mask: &Mask, levels: u32, budget: u64) -> Result<ScalingFunction> {
     let count = value_count(mask, levels);
     match count {
@@ -114,7 +142,17 @@ pub fn scaling_function_with_budget(mask: &Mask, levels: u32, budget: u64) -> Re
         first = a as i64 * first + mask.first();
         values = next;
     }
-    Ok(ScalingFunction { arity: mask.arity(), levels, first_index: first, values })
+    let (j0, at_integers, exact) = integers(mask);
+    if at_integers.len() > 1 || at_integers[0] != 1.0 {
+        let mut sampled = vec![0.0; values.len() + at_integers.len() - 1];
+        for (m, &lambda) in values.iter().enumerate() {
+            for (t, &phi) in at_integers.iter().enumerate() {
+                sampled[m + t] += phi * lambda;
+            }
+        }
+        values = sampled;
+    }
+    Ok(ScalingFunction { arity: mask.arity(), levels, first_index: first + j0, values, exact })
 }
 
 /// Divided differences of order `order` (0, 1 or 2) of the zero-extended samples `values` with
@@ -213,6 +251,49 @@ mod tests {
             }
             assert!((s0 - 1.0).abs() < 1e-13 && (s1 - offset as f64 / 27.0).abs() < 1e-12, "{offset}");
         }
+    }
+
+    /// The cubic B-spline on [-2, 2], in closed form.
+    fn cubic_b_spline(x: f64) -> f64 {
+        let t = x.abs();
+        if t >= 2.0 {
+            0.0
+        } else if t >= 1.0 {
+            (2.0 - t).powi(3) / 6.0
+        } else {
+            (4.0 - 6.0 * t * t + 3.0 * t.powi(3)) / 6.0
+        }
+    }
+
+    #[test]
+    fn approximating_masks_are_sampled_exactly() {
+        let q = |p: i64, d: i64| num_rational::BigRational::new(p.into(), d.into());
+        // Chaikin: the quadratic B-spline on [-1, 2], 1/8, 1/2, 3/4, 1/2, 1/8 at level 1, where
+        // the cascade alone gives the mask, 1/4, 3/4, 3/4, 1/4 (from -1/2 on).
+        let chaikin = Mask::new(2, -1, vec![q(1, 4), q(3, 4), q(3, 4), q(1, 4)]).unwrap();
+        let phi = scaling_function(&chaikin, 1).unwrap();
+        assert!(phi.exact);
+        assert_eq!((phi.x(0), phi.values.clone()), (-0.5, vec![0.125, 0.5, 0.75, 0.5, 0.125]));
+        let grid = scaling_grid(&chaikin, 1).unwrap();
+        assert_eq!((grid.first, grid.count, grid.exact), (-1.0, 5, true));
+        assert_eq!(value_count(&chaikin, 1), Some(5));
+        // The cubic B-spline at level 4 against its closed form, over its whole support.
+        let cubic = Mask::new(2, -2, vec![q(1, 8), q(1, 2), q(3, 4), q(1, 2), q(1, 8)]).unwrap();
+        let phi = scaling_function(&cubic, 4).unwrap();
+        assert!(phi.exact && phi.x(0) > -2.0 && phi.x(phi.values.len() - 1) < 2.0);
+        for (j, v) in phi.values.iter().enumerate() {
+            assert!((v - cubic_b_spline(phi.x(j))).abs() < 1e-15, "x = {}: {v}", phi.x(j));
+        }
+        // An interpolatory mask keeps the cascade's grid and values.
+        let m = family(3, 3);
+        let (phi, grid) = (scaling_function(&m, 3).unwrap(), scaling_grid(&m, 3).unwrap());
+        assert!(phi.exact && grid.exact);
+        assert_eq!((phi.first_index, phi.values.len() as u64), (-52, grid.count));
+        // No single solution at the integers (no sum rule): the cascade, flagged as such.
+        let no_rule = Mask::new(2, -1, vec![q(1, 1), q(0, 1), q(1, 1)]).unwrap();
+        let phi = scaling_function(&no_rule, 2).unwrap();
+        assert!(!phi.exact && !scaling_grid(&no_rule, 2).unwrap().exact);
+        assert_eq!(phi.values.len() as u128, value_count(&no_rule, 2).unwrap());
     }
 
     #[test]

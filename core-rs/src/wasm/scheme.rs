@@ -158,7 +158,8 @@ impl Scheme {
         values_of(self.mask(), &levels)
     }
 
-    /// `[i_min, a^L, count]` for `scalingFunction(levels)`: `x_j = (i_min + j) / a^L`.
+    /// `[i_min, a^L, count, exact]` for `scalingFunction(levels)`: `x_j = (i_min + j) / a^L`;
+    /// `exact` is 1 (the family is interpolatory: the values are `phi`'s).
     #[wasm_bindgen(js_name = scalingGrid)]
     pub fn scaling_grid(
         &self,

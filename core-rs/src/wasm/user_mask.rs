@@ -87,7 +87,9 @@ impl UserMask {
         AnalysisReport::of_typed(&self.evaluated, parameter).to_json()
     }
 
-    /// The cascade after `levels` levels (see `Scheme.scalingFunction`).
+    /// `phi` at the points of `scalingGrid(levels)`: the cascade after `levels` levels, convolved
+    /// with `phi` at the integers for a mask that is not interpolatory (see
+    /// [`crate::scaling_function`]).
     #[wasm_bindgen(js_name = scalingFunction)]
     pub fn scaling_function(
         &self,
@@ -96,7 +98,9 @@ impl UserMask {
         values_of(&self.evaluated.mask, &levels)
     }
 
-    /// `[i_min, a^L, count]` for `scalingFunction(levels)`.
+    /// `[i_min, a^L, count, exact]` for `scalingFunction(levels)`: `x_j = (i_min + j) / a^L`;
+    /// `exact` is 1 when the values are `phi`'s, 0 when they are the cascade's approximation
+    /// (`phi` at the integers not found: see [`crate::integer_values`]).
     #[wasm_bindgen(js_name = scalingGrid)]
     pub fn scaling_grid(
         &self,

@@ -20,6 +20,12 @@ export interface ScalingCurve {
   readonly level: number;
   readonly wantedLevel: number;
   readonly phi: Series;
+  /**
+   * Whether phi's values are the scaling function's at their points (always for an interpolatory
+   * mask; for another, when the core found its values at the integers), or the cascade's
+   * approximation of them.
+   */
+  readonly exact: boolean;
   /** derivatives[0] = φ′, derivatives[1] = φ″, as many as asked for. */
   readonly derivatives: readonly Series[];
   /**
@@ -49,6 +55,9 @@ function curveOf(
   const level = plotLevel(sv[1] - sv[0], arity, wanted, MAX_PLOT_POINTS);
   const values = src.scalingFunction(level);
   const grid = src.scalingGrid(level);
+  // A mask that blows up (a tension of 1e308) has values past a double: no curve to draw.
+  if (!values.every(Number.isFinite))
+    throw new Error(`its values overflow at level ${level}: the mask's coefficients are too large to plot φ`);
   const h = 1 / grid[1];
   const derivatives: Series[] = [];
   let secondJump: ScalingCurve['secondJump'] = null;
@@ -69,6 +78,7 @@ function curveOf(
     supportValues,
     support: support ?? [String(sv[0]), String(sv[1])],
     phi: { xs: gridXs(grid), ys: values },
+    exact: grid[3] === 1,
     derivatives,
     secondJump,
   };

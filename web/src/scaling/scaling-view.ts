@@ -239,11 +239,7 @@ class ScalingView implements MountedView {
     svg.setAttribute('aria-label', drawn ? `Scaling function of ${name}` : family);
     this.plotHost.replaceChildren(svg);
     if (s.deriv === 2) notes.push(...curves.filter((c) => c.secondJump !== null).map((c) => kinkNote(c)));
-    notes.push(
-      'The cascade: the delta sequence refined L times gives φ exactly at the points (i_min + j)/a^L; x is in ' +
-        'coarse units. ' +
-        'Dashed verticals: the support, with its exact ends.',
-    );
+    notes.push(cascadeNote(curves), 'Dashed verticals: the support, with its exact ends.');
     this.plotNotes.replaceChildren(...notes.map((t) => h('p', { class: 'scaling-note', text: t })));
   }
 
@@ -336,6 +332,23 @@ function symbolCopy(arity: number, points: number, shift: number, sCoeffs: reado
  */
 function maskLabel(arity: number, value: string | null): string {
   return `your mask (a = ${arity}${value !== null ? `, value ${value}` : ''})`;
+}
+
+/**
+ * How the plotted values were made. For an interpolatory mask the delta sequence refined L times is
+ * φ at the points (i_min + j)/a^L; for another (Chaikin, B-splines) the cascade alone is not φ
+ * (at L = 1 it is the mask), and the core convolves it with φ at the integers to make it exact.
+ */
+function cascadeNote(curves: readonly ScalingCurve[]): string {
+  const approximate = curves.filter((c) => !c.exact).map((c) => c.label);
+  const how =
+    'The cascade: the delta sequence refined L times, convolved with φ at the integers where the mask is not ' +
+    'interpolatory, gives φ exactly at the points of an a-adic grid; x is in coarse units.';
+  if (approximate.length === 0) return how;
+  return (
+    `${how} For ${approximate.join(', ')} φ at the integers was not found (no single solution, or too wide a ` +
+    'support): the curve is the cascade alone, an approximation of φ.'
+  );
 }
 
 function kinkNote(c: ScalingCurve): string {
