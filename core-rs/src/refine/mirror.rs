@@ -80,17 +80,16 @@ impl Folded {
 /// Whether a block's mirrored rows (`A - B`, the right half) are made in a buffer of their own
 /// and copied in after the left half and the middle row, so that the block is written in one
 /// ascending stream of stores, rather than written where they belong, from both ends at once.
-/// In wasm the buffer is faster in every dimension: 3D ternary 5-point, L = 6, the output not in
-/// cache, 2.9-3.1 ms against 3.0-3.2 ms for the former passes by coordinate pair through a 64 KiB
-/// stage (in cache 2.4 against 2.6 ms); 1D, L = 7, 3.4 against 4.5 ms from both ends; 4D 3.7
-/// against 3.8-4.0 ms. 2D wrote from both ends until the fourteenth session: on the Intel host of
-/// the ninth, both were as fast (binary 4-point, L = 8: 0.31-0.34 against 0.33-0.34 ms), but on
-/// the AMD Zen 3 host since, in turns in one process, the buffer made binary 4-point L = 8
-/// 1.12-1.25x and 2D ternary 5-point L = 6 1.19-1.30x as fast (the binary 6-point 0.96-1.03x).
-/// Also tried there and slower (0.75-0.84x): a load of each line of the
-/// block two or four blocks ahead of its stores, and whole blocks (one or four) made in a buffer
-/// and copied in. Natively, with the whole window in registers, from both ends (3D in cache
-/// 1.4 ms, through the buffer 1.7 ms).
+/// In wasm the buffer is as fast or faster in every dimension: 3D ternary 5-point, L = 6, the
+/// output not in cache, 2.9-3.1 ms against 3.0-3.2 ms for the former passes by coordinate pair
+/// through a 64 KiB stage (in cache 2.4 against 2.6 ms); 1D, L = 7, 3.4 against 4.5 ms from both
+/// ends; 4D 3.7 against 3.8-4.0 ms. In 2D both ways were as fast on an Intel Xeon host (binary
+/// 4-point, L = 8: 0.31-0.34 against 0.33-0.34 ms), and on an AMD Zen 3 host, in turns in one
+/// process, the buffer made binary 4-point L = 8 1.12-1.25x and 2D ternary 5-point L = 6
+/// 1.19-1.30x as fast (binary 6-point 0.96-1.03x). Also tried on that host and slower
+/// (0.75-0.85x): a load of each line of the block two or four blocks ahead of its stores, and
+/// whole blocks (one or four) made in a buffer and copied in. Natively, with the whole window in
+/// registers, from both ends (3D in cache 1.4 ms, through the buffer 1.7 ms).
 pub(super) const fn mirror_buffered() -> bool {
     cfg!(target_arch = "wasm32")
 }

@@ -4,15 +4,16 @@
 //! The values are `lo + (hi - lo) j / (count - 1)`, `j = 0 .. count - 1`, exact rationals, so
 //! `lo` and `hi` are both analysed and no rounding drifts along the range. At each value the mask
 //! is evaluated exactly ([`ParametricMask::at`]) and analysed by [`crate::smoothness`] (the
-//! default work budget and time budget): certified Hölder bounds, the Sobolev estimate and
-//! the class. Where two neighbouring values have different certified classes (the largest `m`
-//! with `C^m` proven), [`boundaries`] bisects, in exact rationals, until the interval is at most
-//! [`BOUNDARY_TOLERANCE`] wide, or [`MAX_BISECTION_STEPS`] values have been analysed (over a range
-//! of many powers of two it splits by magnitude first, so that `[0, 1e300]` takes tens of steps,
-//! not a thousand). The boundary so found is that of the *certified* class: near a
-//! boundary where the Hölder exponent tends to an integer only slowly (the 4-point scheme at
-//! `w -> 0+`), the proof of `C^m` needs a tighter bound than the work budget allows, and the
-//! certified region ends a little inside the true one.
+//! default work budget and time budget): certified Hölder bounds, the Sobolev estimate and the
+//! class. Where two neighbouring values have different certified classes (the largest `m` with
+//! `C^m` proven), [`boundaries`] bisects, in exact rationals, until the interval is at most
+//! [`BOUNDARY_TOLERANCE`] wide, or [`MAX_BISECTION_STEPS`] values have been analysed (a range too
+//! wide for plain halving to finish in the steps left is split by magnitude, so that `[0, 1e300]`
+//! takes tens of steps, not a thousand; every other range is halved as it always was). The
+//! boundary so found is that of the *certified* class: near a boundary where the Hölder exponent
+//! tends to an integer only slowly (the 4-point scheme at `w -> 0+`), the proof of `C^m` needs a
+//! tighter bound than the work budget allows, and the certified region ends a little inside the
+//! true one.
 
 use crate::analysis::smoothness;
 use crate::error::{Error, Result};
@@ -29,10 +30,10 @@ pub const MIN_SWEEP_COUNT: usize = 2;
 pub const BOUNDARY_TOLERANCE: f64 = 1e-4;
 /// Most values analysed to locate one class boundary. These steps locate to
 /// [`BOUNDARY_TOLERANCE`] any boundary up to about `1e12` in magnitude, whatever the range (one
-/// spanning many powers of two is first split by magnitude: `[0, 1e300]` takes about ten steps
-/// for that); the bracket of a boundary farther out is reported as these steps leave it
-/// ([`Boundary::within_tolerance`] is `false`), rather than analysing the mask at a thousand
-/// values.
+/// too wide for halving to finish in the steps left is split by magnitude until it is not:
+/// `[0, 2.5e307]` takes about 50 steps in all); the bracket of a boundary farther out is reported as
+/// these steps leave it ([`Boundary::within_tolerance`] is `false`), rather than analysing the
+/// mask at a thousand values.
 pub const MAX_BISECTION_STEPS: u32 = 64;
 
 /// The analysis at one parameter value.
@@ -202,11 +203,15 @@ fn bisect_with(
     let tolerance = tolerance();
     let (mut lo, mut hi) = (low.0.clone(), high.0.clone());
     let (below, mut above) = (low.1, high.1);
-    for _ in 0..MAX_BISECTION_STEPS {
-        if &hi - &lo <= tolerance {
+    for step in 0..MAX_BISECTION_STEPS {
+        let width = &hi - &lo;
+        if width <= tolerance {
             break;
         }
-        let mid = split(&lo, &hi);
+        // Halving while it can still reach the tolerance in the steps left (so that every range
+        // plain halving could finish is bisected exactly as before the cap), by magnitude beyond.
+        let halvings_reach = &tolerance * BigRational::from_integer(BigInt::one() << (MAX_BISECTION_STEPS - step));
+        let mid = if width <= halvings_reach { midpoint(&lo, &hi) } else { split(&lo, &hi) };
         let c = continuity(&mid);
         if c == below {
             lo = mid;
@@ -218,7 +223,13 @@ fn bisect_with(
     Boundary { low: lo, high: hi, below, above }
 }
 
-/// Where to split `[lo, hi]` (`lo < hi`): the midpoint, unless the interval spans magnitudes of
+/// `(lo + hi) / 2`.
+fn midpoint(lo: &BigRational, hi: &BigRational) -> BigRational {
+    (lo + hi) / BigRational::from_integer(BigInt::from(2))
+}
+
+/// Where to split `[lo, hi]` (`lo < hi`) too wide for plain halving to finish in the steps left:
+/// the midpoint, unless the interval spans magnitudes of
 /// more than a factor 4 beyond 1, where the midpoint would take one step for each power of two
 /// (a thousand for `[0, 1e300]`). There it is `0` when the ends have opposite signs, and
 /// otherwise a power of two at about the geometric mean of the ends' magnitudes (the low one
@@ -243,7 +254,7 @@ fn split(lo: &BigRational, hi: &BigRational) -> BigRational {
             return if hi.is_positive() { power } else { -power };
         }
     }
-    (lo + hi) / BigRational::from_integer(BigInt::from(2))
+    midpoint(lo, hi)
 }
 
 /// `floor(log2(q))` for `q >= 1`.
@@ -295,22 +306,31 @@ mod tests {
     fn bisection_over_many_powers_of_two_splits_by_magnitude() {
         let huge = BigRational::from_integer(BigInt::from(10u32).pow(307)) * q(5, 2);
         // The 4-point scheme's boundary near w = 0.19 between w = 0 and the sweep's next value
-        // 2.5e307: about 1040 halvings, 25 steps split by magnitude.
+        // 2.5e307: about 1040 halvings; split by magnitude until halving can finish, then halved.
+        let steps = MAX_BISECTION_STEPS as usize;
         let (b, tried) = located(&q(19273, 100_000), &q(0, 1), &huge);
         assert!(b.within_tolerance() && b.low < q(19273, 100_000) && q(19273, 100_000) <= b.high, "{b:?}");
-        assert!(tried <= 30, "{tried}");
+        assert!(tried <= steps, "{tried}");
         // The same below 0, across 0, and for a boundary far out.
         let (b, tried) = located(&q(-19273, 100_000), &-&huge, &q(0, 1));
-        assert!(b.within_tolerance() && b.low < q(-19273, 100_000) && tried <= 30, "{b:?} {tried}");
+        assert!(b.within_tolerance() && b.low < q(-19273, 100_000) && tried <= steps, "{b:?} {tried}");
         let (b, tried) = located(&q(3, 7), &-&huge, &huge);
-        assert!(b.within_tolerance() && b.low < q(3, 7) && q(3, 7) <= b.high && tried <= 32, "{b:?} {tried}");
+        assert!(b.within_tolerance() && b.low < q(3, 7) && q(3, 7) <= b.high && tried <= steps, "{b:?} {tried}");
         let far = BigRational::from_integer(BigInt::from(10u64).pow(12)) + q(1, 3);
         let (b, tried) = located(&far, &q(0, 1), &huge);
         assert!(tried <= MAX_BISECTION_STEPS as usize, "{tried}");
         assert!(b.within_tolerance() && b.low < far && far <= b.high, "{b:?}");
-        // Within a factor 4 the midpoint is kept: the same steps as before.
+        // Where plain halving finishes in the steps, it is what is done: the same brackets as
+        // before the cap (here [1/10, 10], which a split by magnitude would have cut at 1).
         let (b, tried) = located(&q(19273, 100_000), &q(1, 8), &q(1, 4));
         assert_eq!((b.low, b.high, tried), (q(3157, 16384), q(1579, 8192), 11));
+        let (b, _) = located(&q(1, 1), &q(1, 10), &q(10, 1));
+        let mut halved = (q(1, 10), q(10, 1));
+        while &halved.1 - &halved.0 > tolerance() {
+            let mid = midpoint(&halved.0, &halved.1);
+            halved = if mid < q(1, 1) { (mid, halved.1) } else { (halved.0, mid) };
+        }
+        assert_eq!((b.low, b.high), halved);
     }
 
     #[test]

@@ -14,8 +14,11 @@ import { ACCURACY_POINTS } from './state';
  */
 export const ON_CURVE_FRACTION = 1e-12;
 
-/** The on-curve floor of a curve of size 1 (r = 1); onCurve scales it to other sizes. */
-export const EXACT_FLOOR = ON_CURVE_FRACTION;
+/**
+ * The former absolute floor (1e-13), kept with its value for importers of this name: the readout
+ * now uses ON_CURVE_FRACTION of the curve's size (see onCurve).
+ */
+export const EXACT_FLOOR = 1e-13;
 
 /** True when distance `d` is rounding on a curve of size `size` (the radius r of its sphere). */
 export function onCurve(d: number, size = 1): boolean {

@@ -1,11 +1,14 @@
 import { describe, expect, it } from 'vitest';
 import {
+  add,
   compare,
   equalSteps,
   type Rational,
   rational,
   rationalText,
   readRational,
+  scale,
+  sub,
 } from '../../src/design/sweep/rational';
 import { SweepClient, type SweepWorkerLike } from '../../src/design/sweep/sweep-client';
 import { classRegions } from '../../src/design/sweep/sweep-plot';
@@ -113,20 +116,33 @@ describe('the bisection of a class boundary', () => {
     return { b, tried: tried.length, brackets };
   }
 
-  it('splits a range over many powers of two by magnitude, as the core does (tens of steps, not a thousand)', () => {
+  /** Plain halving of [lo, hi] around a change at `at`, to 1e-4: what the sweep did before its cap. */
+  function halved(at: string, lo: string, hi: string): string[] {
+    let [a, b] = [q(lo), q(hi)];
+    while (compare(sub(b, a), rational(1n, 10_000n)) > 0) {
+      const mid = scale(add(a, b), 1n, 2n);
+      if (compare(mid, q(at)) < 0) a = mid;
+      else b = mid;
+    }
+    return [rationalText(a), rationalText(b)];
+  }
+
+  it('splits a range too wide for halving by magnitude, as the core does (tens of steps, not a thousand)', () => {
     // The 4-point scheme's boundary near w = 0.19 between w = 0 and 2.5e307: about 1040 halvings.
     let r = located('0.19273', '0', '2.5e307');
     expect(r.b.withinTolerance && r.brackets).toBe(true);
-    expect(r.tried).toBeLessThanOrEqual(30);
+    expect(r.tried).toBeLessThanOrEqual(MAX_BISECTION_STEPS);
     r = located('-0.19273', '-2.5e307', '0');
-    expect(r.b.withinTolerance && r.brackets && r.tried <= 30).toBe(true);
+    expect(r.b.withinTolerance && r.brackets && r.tried <= MAX_BISECTION_STEPS).toBe(true);
     r = located('3/7', '-2.5e307', '2.5e307');
-    expect(r.b.withinTolerance && r.brackets && r.tried <= 32).toBe(true);
+    expect(r.b.withinTolerance && r.brackets && r.tried <= MAX_BISECTION_STEPS).toBe(true);
     r = located('1000000000000.3333', '0', '2.5e307');
     expect(r.b.withinTolerance && r.brackets && r.tried <= MAX_BISECTION_STEPS).toBe(true);
-    // Within a factor 4 the midpoint is kept: the same steps as plain halving.
+    // Where halving finishes in the steps, it is what is done: the brackets plain halving gives.
     r = located('0.19273', '1/8', '1/4');
     expect([r.b.low, r.b.high, r.tried]).toEqual(['3157/16384', '1579/8192', 11]);
+    r = located('1', '1/10', '10');
+    expect([r.b.low, r.b.high]).toEqual(halved('1', '1/10', '10'));
   });
 
   it('stops after MAX_BISECTION_STEPS values and says the bracket is wider than 1e-4', () => {

@@ -80,6 +80,26 @@ pub(super) fn format_rational(q: &BigRational, out: &mut impl Write) -> std::io:
     }
 }
 
+/// Both ends of a bracket `low < high`, as [`format_rational`] writes them, unless that makes
+/// them the same text (far from 0 the two may round to one double, or to one 17-digit number past
+/// a double's range): then with as many significant digits as tell them apart.
+pub(super) fn format_bracket(low: &BigRational, high: &BigRational) -> (String, String) {
+    let text = |q: &BigRational| {
+        let mut bytes = Vec::new();
+        let _ = format_rational(q, &mut bytes);
+        String::from_utf8_lossy(&bytes).into_owned()
+    };
+    let (mut l, mut h) = (text(low), text(high));
+    let mut digits = 17;
+    // Each doubling of the digits; the ends differ by at least 1e-4 and lie within about 1e400 of
+    // 0 (the values a parameter takes), so some 410 digits always tell them apart.
+    while l == h && low != high && !low.is_zero() && !high.is_zero() && digits < 2048 {
+        digits *= 2;
+        (l, h) = (scientific(low, digits), scientific(high, digits));
+    }
+    (l, h)
+}
+
 /// `q` (nonzero) rounded to `digits` significant digits (half away from zero), in exponent form
 /// with trailing zeros dropped: `-1.25e-400`.
 fn scientific(q: &BigRational, digits: u32) -> String {

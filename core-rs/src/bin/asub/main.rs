@@ -201,12 +201,26 @@ fn run(mut parser: lexopt::Parser, input: impl Read, out: &mut impl Write) -> Re
 fn help_command(parser: &mut lexopt::Parser, out: &mut impl Write) -> Result<(), Failure> {
     match parser.next().map_err(|e| Failure::Input(lexopt_message(e)))? {
         Some(lexopt::Arg::Value(name)) => {
-            let name = name.to_string_lossy();
+            let name = name.to_string_lossy().into_owned();
             let text = help::of_command(&name)
                 .ok_or_else(|| Failure::Input(format!("unknown command {}; {USAGE}", shown(&name))))?;
+            // Like every command, help refuses what it does not take (`asub help refine extra`).
+            if let Some(arg) = parser.next().map_err(|e| Failure::Input(lexopt_message(e)))? {
+                return Err(Failure::Input(format!("help takes one command name, not also {}", stray(&arg))));
+            }
             Ok(write!(out, "{text}")?)
         }
-        _ => Ok(writeln!(out, "{}", top_level())?),
+        Some(arg) => Err(Failure::Input(format!("help takes a command name, not {}; {USAGE}", stray(&arg)))),
+        None => Ok(writeln!(out, "{}", top_level())?),
+    }
+}
+
+/// An argument `help` did not expect, as the user typed it.
+fn stray(arg: &lexopt::Arg) -> String {
+    match arg {
+        lexopt::Arg::Short(c) => format!("-{c}"),
+        lexopt::Arg::Long(name) => format!("--{name}"),
+        lexopt::Arg::Value(v) => shown(&v.to_string_lossy()),
     }
 }
 

@@ -2,7 +2,7 @@
 //! with `--boundaries` where the certified class changes.
 
 use super::args::{shown, Args};
-use super::csv::{format_f64, format_rational};
+use super::csv::{format_bracket, format_f64, format_rational};
 use super::mask::{named, user_mask};
 use super::Failure;
 use asub::{
@@ -55,12 +55,11 @@ fn note_wide(b: &Boundary) {
         let _ = format_rational(q, &mut bytes);
         String::from_utf8_lossy(&bytes).into_owned()
     };
+    let (low, high) = format_bracket(&b.low, &b.high);
     let _ = writeln!(
         std::io::stderr(),
-        "asub sweep: the class changes between {} and {}, a bracket {} wide: wider than {BOUNDARY_TOLERANCE}, \
+        "asub sweep: the class changes between {low} and {high}, a bracket {} wide: wider than {BOUNDARY_TOLERANCE}, \
          because the bisection stops after {MAX_BISECTION_STEPS} analyses",
-        text(&b.low),
-        text(&b.high),
         text(&b.width()),
     );
 }
@@ -74,10 +73,8 @@ pub(super) fn sweep_csv(args: &Args, out: &mut impl Write) -> Result<(), Failure
     if args.boundaries {
         writeln!(out, "low,high,below,above")?;
         for b in boundaries(&mask, &rows) {
-            format_rational(&b.low, out)?;
-            out.write_all(b",")?;
-            format_rational(&b.high, out)?;
-            writeln!(out, ",{},{}", b.below, b.above)?;
+            let (low, high) = format_bracket(&b.low, &b.high);
+            writeln!(out, "{low},{high},{},{}", b.below, b.above)?;
             if !b.within_tolerance() {
                 note_wide(&b);
             }

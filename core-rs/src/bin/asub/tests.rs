@@ -63,6 +63,11 @@ fn each_command_prints_its_own_help() {
     assert!(cli(&["mask", "--open", "--help"], "not points").unwrap().starts_with("usage: asub mask "));
     let e = cli(&["help", "nosuch"], "").unwrap_err();
     assert!(e.starts_with("unknown command \"nosuch\"; usage: asub mask"), "{e}");
+    // help refuses what it does not take, as every command does.
+    let e = cli(&["help", "refine", "extra"], "").unwrap_err();
+    assert_eq!(e, "help takes one command name, not also \"extra\"");
+    let e = cli(&["help", "--points", "3"], "").unwrap_err();
+    assert!(e.starts_with("help takes a command name, not --points; usage: asub mask"), "{e}");
 }
 
 #[test]
@@ -180,6 +185,12 @@ fn a_boundary_over_a_huge_range_is_found_in_few_steps() {
     let row = far.lines().nth(1).unwrap_or_default();
     assert!(row.ends_with(",0,-1") && row.matches("e398,").count() + row.matches("e399,").count() == 2, "{far}");
     assert!(!far.contains("inf") && !far.contains("NaN"), "{far}");
+    // ... with as many digits as tell them apart (at 17 both read 9.9999999999930661e398).
+    let ends: Vec<&str> = row.split(',').take(2).collect();
+    assert_ne!(ends[0], ends[1], "{far}");
+    // A range halving can finish is halved as it always was: the brackets from before the cap.
+    let b = cli(&["sweep", "-a", "2", "--mask", "w,1,1-w", "--param", "w=1/10:10:2", "--boundaries"], "").unwrap();
+    assert_eq!(b.lines().nth(1), Some("0.9999519348144531,1.0000274658203125,0,-1"), "{b}");
 }
 
 #[test]

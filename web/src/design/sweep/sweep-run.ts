@@ -1,8 +1,8 @@
 // The smoothness sweep itself, as plain computation over an analyser: the certified analysis at
 // `count` equal exact steps of the parameter, then each change of the certified class between two
 // neighbours bisected (exactly) until the interval holding it is at most 1e-4 wide, or 64 values
-// were analysed (as the core's `boundaries` does: a range over many powers of two is split by
-// magnitude first). Runs in the sweep worker; a test gives it a stand-in analyser.
+// were analysed (as the core's `boundaries` does: a range too wide for halving to finish in the
+// steps left is split by magnitude until it is not). Runs in the sweep worker; a test gives it a stand-in analyser.
 
 import { formatCount } from '../../ui/format';
 import {
@@ -79,7 +79,10 @@ function pointAt(analyse: Analyser, v: Rational): SweepPoint {
 export function locateBoundary(analyse: Analyser, lo: SweepPoint, hi: SweepPoint, loV: Rational, hiV: Rational) {
   let [a, b, ca, cb] = [loV, hiV, lo.continuity, hi.continuity];
   for (let step = 0; step < MAX_BISECTION_STEPS && compare(sub(b, a), BOUNDARY_WIDTH) > 0; step++) {
-    const mid = bisectionPoint(a, b);
+    // Halving while it can still reach 1e-4 in the steps left (every such range is bisected as
+    // before the cap), by magnitude beyond.
+    const reach = scale(BOUNDARY_WIDTH, 1n << BigInt(MAX_BISECTION_STEPS - step), 1n);
+    const mid = compare(sub(b, a), reach) <= 0 ? scale(add(a, b), 1n, 2n) : bisectionPoint(a, b);
     const c = pointAt(analyse, mid).continuity;
     // Keep the half whose ends still differ (the side of `a` first: the lowest change is found).
     if (c !== ca) [b, cb] = [mid, c];
@@ -108,10 +111,11 @@ function floorLog2(q: Rational): number {
 }
 
 /**
- * Where to split [lo, hi] (lo < hi), as the core's sweep does: the midpoint, unless the ends'
- * magnitudes differ by more than a factor 4 beyond 1, where halving takes a step for each power
- * of two (a thousand for [0, 1e300]). There it is 0 when the ends have opposite signs, else the
- * power of two at about the geometric mean of the magnitudes (the smaller taken as at least 1).
+ * Where to split [lo, hi] (lo < hi) too wide for halving to finish in the steps left, as the
+ * core's sweep does: the midpoint, unless the ends' magnitudes differ by more than a factor 4
+ * beyond 1, where halving takes a step for each power of two (a thousand for [0, 1e300]). There
+ * it is 0 when the ends have opposite signs, else the power of two at about the geometric mean of
+ * the magnitudes (the smaller taken as at least 1).
  */
 export function bisectionPoint(lo: Rational, hi: Rational): Rational {
   if (lo.n < 0n && hi.n > 0n) {
