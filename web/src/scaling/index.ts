@@ -1,6 +1,6 @@
 // The scaling-function view: the plot of the cascade, Tables I/II and the smoothness table.
-export { layoutCsv, layoutLatex } from './mask-export';
-export { familyLayout } from './mask-layout';
+export { layoutCsv, layoutLatex, userMaskCaption } from './mask-export';
+export { familyLayout, maskLayout } from './mask-layout';
 export { scalingCodec } from './scaling-url';
 
 /** The view's code, a chunk of its own: loaded the first time the scaling view is shown. */

@@ -7,6 +7,9 @@ import type { MaskLayout } from './mask-layout';
 export const rowLatex = (arity: number, l: number): string => `\\lambda^{(n+1)}_{${offsetText(`${arity}k`, l)}}`;
 export const columnLatex = (j: number): string => `\\lambda^{(n)}_{${offsetText('k', j)}}`;
 
+/** The caption of a typed mask's table, on the page and in its exported file alike. */
+export const userMaskCaption = (arity: number): string => `Your mask (a = ${arity})`;
+
 /** A plain-LaTeX tabular (no packages) in the layout of Tables I and II. */
 export function layoutLatex(t: MaskLayout, caption: string): string {
   const lines = [

@@ -13,7 +13,7 @@ import { type AppState, drawnMask, MAX_LEVELS, type ScalingTab, schemeProblem } 
 import type { MountedView, ViewContext } from '../state/view';
 import { h, NoticeSlot } from '../ui/dom';
 import { nextTask } from '../ui/tasks';
-import { symbolLatex } from './mask-export';
+import { symbolLatex, userMaskCaption } from './mask-export';
 import { familyLayout, familyRows, maskLayout, maskRows } from './mask-layout';
 import { copyButton, maskTableBlock, symbolElement } from './mask-table-view';
 import { readScalingArities } from './scaling-url';
@@ -297,7 +297,7 @@ class ScalingView implements MountedView {
       const um = trimmedUserMask(m, s.paramValue);
       const ur = shownRows(maskRows(um));
       pane.append(
-        h('section', {}, maskTableBlock(maskLayout(um, ur.rows), `Your mask (a = ${m.arity})`, 'user-mask-table')),
+        h('section', {}, maskTableBlock(maskLayout(um, ur.rows), userMaskCaption(m.arity), 'user-mask-table')),
       );
     }
   }
