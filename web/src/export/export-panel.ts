@@ -3,19 +3,20 @@
 // points of either, the mask tables everywhere).
 
 import './export.css';
-import { familyMask } from '../core/family-mask';
+import { familyMask, trimmedUserMask } from '../core/family-mask';
 import { drawingSchemeOf, schemeOf } from '../core/schemes';
 import { familyLayout, layoutCsv, layoutLatex } from '../scaling';
-import type { AppState, ViewName } from '../state/state';
+import { type AppState, drawnMask, type MaskAtValue, type ViewName } from '../state/state';
 import { h, NoticeSlot, setProp } from '../ui/dom';
 import { formatCount } from '../ui/format';
 import { downloadBlob, downloadText } from './download';
 import { curve3dFromState, type MaskSource, points2d, scene2dFromState } from './from-state';
-import { exportFileName, maskFileName } from './names';
+import { maskFileName } from './names';
 import { objPolyline } from './obj';
 import { renderPng } from './png';
 import { pointsCsv, pointsJson } from './points';
 import { finestCount } from './scene2d';
+import { described, maskName, maskTableFile } from './subject';
 import { buildSvg, SVG_WARN_POINTS } from './svg';
 
 type Format = 'svg' | 'png' | 'csv' | 'json' | 'obj' | 'mask-tex' | 'mask-csv';
@@ -61,9 +62,28 @@ const maskScheme: MaskSource = (m) => {
   const scheme = drawingSchemeOf(0, 0, m);
   return {
     refine: (c, dim, levels, closed) => scheme.refine(c, dim, levels, closed),
-    name: () => `your mask (a = ${m.arity})`,
+    name: () => maskName(m),
   };
 };
+
+/** The drawn mask as the core refines it: trimmed, its parameter at the drawn value. */
+const exactMask = (m: MaskAtValue) => trimmedUserMask(m, m.value);
+
+/** The mask tables: the drawn mask's, as the copy buttons under its table give them, or the family's. */
+function saveTables(format: 'mask-tex' | 'mask-csv', s: AppState): void {
+  const ext = format === 'mask-tex' ? 'tex' : 'csv';
+  const type = ext === 'tex' ? 'application/x-tex' : 'text/csv';
+  const m = drawnMask(s);
+  if (m) {
+    const file = maskTableFile(m, exactMask(m), ext);
+    downloadText(file.text, file.name, type);
+    return;
+  }
+  const family = familyMask(s.points, s.arity);
+  const table = familyLayout(s.points, family.mask);
+  const text = ext === 'tex' ? layoutLatex(table, `Weights of the ${family.name} scheme`) : layoutCsv(table);
+  downloadText(text, maskFileName(s.points, s.arity, ext), type);
+}
 
 export class ExportPanel {
   readonly el: HTMLElement;
@@ -108,30 +128,26 @@ export class ExportPanel {
   /** Saves one file; returns a note to show (a warning) or null. */
   private async save(format: Format, s: AppState): Promise<string | null> {
     if (format === 'mask-tex' || format === 'mask-csv') {
-      const family = familyMask(s.points, s.arity);
-      const table = familyLayout(s.points, family.mask);
-      const file = (ext: string): string => maskFileName(s.points, s.arity, ext);
-      if (format === 'mask-tex') {
-        downloadText(layoutLatex(table, `Weights of the ${family.name} scheme`), file('tex'), 'application/x-tex');
-      } else downloadText(layoutCsv(table), file('csv'), 'text/csv');
+      saveTables(format, s);
       return null;
     }
     if (s.view === '3d') {
       const curve = curve3dFromState(s, schemeOf, maskScheme);
-      const name = (ext: string): string => exportFileName(s.points, s.arity, curve.level, ext);
-      const meta = { scheme: curve.schemeName, points: s.points, arity: s.arity, level: curve.level, closed: true };
+      const about = described(s, curve.schemeName, exactMask);
+      const name = (ext: string): string => about.file(curve.level, ext);
       const set = { dim: 3 as const, shapes: [curve.coords] };
       if (format === 'obj') {
-        const comments = [
-          `asub: ${s.curve} curve, ${s.samples} control points, the ${curve.schemeName} scheme, level ${curve.level}`,
-        ];
+        const comments = [`asub: ${s.curve} curve, ${s.samples} control points, ${curve.phrase}, level ${curve.level}`];
         downloadText(objPolyline(curve.coords, true, `${s.curve}-L${curve.level}`, comments), name('obj'), 'model/obj');
       } else if (format === 'csv') downloadText(pointsCsv(set), name('csv'), 'text/csv');
-      else if (format === 'json') downloadText(pointsJson(meta, set), name('json'), 'application/json');
+      else if (format === 'json') {
+        downloadText(pointsJson(about.meta(curve.level, true), set), name('json'), 'application/json');
+      }
       return null;
     }
     const scene = scene2dFromState(s, stageSize(), schemeOf, maskScheme);
-    const name = exportFileName(s.points, s.arity, s.levels, format);
+    const about = described(s, scene.schemeName, exactMask);
+    const name = about.file(s.levels, format);
     const count = finestCount(scene);
     if (format === 'svg') {
       downloadText(buildSvg(scene), name, 'image/svg+xml');
@@ -141,10 +157,8 @@ export class ExportPanel {
     }
     if (format === 'png') downloadBlob(await renderPng(scene), name);
     else if (format === 'csv') downloadText(pointsCsv(points2d(scene)), name, 'text/csv');
-    else if (format === 'json') {
-      const meta = { scheme: scene.schemeName, points: s.points, arity: s.arity, level: s.levels, closed: s.closed };
-      downloadText(pointsJson(meta, points2d(scene)), name, 'application/json');
-    }
+    else if (format === 'json')
+      downloadText(pointsJson(about.meta(s.levels, s.closed), points2d(scene)), name, 'application/json');
     return null;
   }
 }

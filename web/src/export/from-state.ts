@@ -9,6 +9,7 @@ import { comparisonProblem } from '../state/budget';
 import { type AppState, drawnArity, drawnMask, type MaskAtValue, refinable, type Shape } from '../state/state';
 import type { PointSet } from './points';
 import type { Scene2d } from './scene2d';
+import { schemePhrase, titleCase } from './subject';
 
 /** The part of the core's Scheme the exports use. */
 export interface RefiningScheme {
@@ -20,10 +21,18 @@ export type SchemeSource = (points: number, arity: number) => RefiningScheme;
 /** The typed mask as a scheme (when the state draws it, `src=mask`). */
 export type MaskSource = (mask: MaskAtValue) => RefiningScheme;
 
-/** What the state draws: the mask when it draws one (and a maker is given), else the family's scheme. */
-function drawnScheme(s: AppState, schemeOf: SchemeSource, maskOf: MaskSource | null): RefiningScheme {
+/**
+ * What the state draws: the mask when it draws one (and a maker is given), else the family's scheme;
+ * with its words for a sentence ("the ternary 3-point scheme", "your mask (a = 2)").
+ */
+function drawnScheme(
+  s: AppState,
+  schemeOf: SchemeSource,
+  maskOf: MaskSource | null,
+): { scheme: RefiningScheme; phrase: string } {
   const mask = drawnMask(s);
-  return mask && maskOf ? maskOf(mask) : schemeOf(s.points, s.arity);
+  const scheme = mask && maskOf ? maskOf(mask) : schemeOf(s.points, s.arity);
+  return { scheme, phrase: schemePhrase(scheme.name(), !!(mask && maskOf)) };
 }
 
 /** Levels 0..L of each shape, made as the playground makes them ({@link pushLevels}). */
@@ -58,7 +67,7 @@ export function scene2dFromState(
   schemeOf: SchemeSource,
   maskOf: MaskSource | null = null,
 ): Scene2d {
-  const scheme = drawnScheme(s, schemeOf, maskOf);
+  const { scheme, phrase } = drawnScheme(s, schemeOf, maskOf);
   const shapes = refineShapes(s.shapes, scheme, s.levels, s.closed);
   let compare: Float64Array[] | null = null;
   // Left out as the picture leaves it out (over the budget), not refused: the export is what is shown.
@@ -87,7 +96,7 @@ export function scene2dFromState(
     catmullRom: s.compare.kind === 'catmull-rom' ? s.shapes : null,
     fig3: fig3Overlay(s, s.shapes, s.fig3),
     schemeName: scheme.name(),
-    title: `The ${scheme.name()} scheme, level ${s.levels}`,
+    title: `${titleCase(phrase)}, level ${s.levels}`,
   };
 }
 
@@ -108,11 +117,13 @@ export interface Curve3d {
   /** Flat x,y,z of the closed refined polygon. */
   readonly coords: Float64Array;
   readonly schemeName: string;
+  /** "the ternary 3-point scheme", "your mask (a = 2)": for a header. */
+  readonly phrase: string;
 }
 
 /** The 3D view's finest panel: the closed control polygon refined max(L) times. */
 export function curve3dFromState(s: AppState, schemeOf: SchemeSource, maskOf: MaskSource | null = null): Curve3d {
   const level = Math.max(...s.levels3d);
-  const scheme = drawnScheme(s, schemeOf, maskOf);
-  return { level, coords: scheme.refine(controlPoints3d(s), 3, level, true), schemeName: scheme.name() };
+  const { scheme, phrase } = drawnScheme(s, schemeOf, maskOf);
+  return { level, coords: scheme.refine(controlPoints3d(s), 3, level, true), schemeName: scheme.name(), phrase };
 }

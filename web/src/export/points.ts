@@ -2,6 +2,7 @@
 // Numbers are written as their shortest round-trip text, so reading them back gives the same doubles.
 
 import { shortest } from '../ui/format';
+import type { MaskFields } from './subject';
 
 export interface PointSet {
   /** Coordinates per point: 2 (the plane) or 3 (space). */
@@ -12,10 +13,14 @@ export interface PointSet {
 
 export interface PointsMeta {
   readonly scheme: string;
-  readonly points: number;
+  /** The family's N; null for a drawn mask (the key stays: the fields are a contract). */
+  readonly points: number | null;
+  /** The arity of what was refined: the family's a or the mask's. */
   readonly arity: number;
   readonly level: number;
   readonly closed: boolean;
+  /** A drawn mask's own description (absent for the family, whose files stay as they were). */
+  readonly mask?: MaskFields;
 }
 
 const AXES = ['x', 'y', 'z'];

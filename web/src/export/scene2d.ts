@@ -17,9 +17,9 @@ export interface Scene2d extends Omit<Scene, 'view'> {
   readonly viewBox: Box;
   /** The Fig. 3 overlay (ternary 3-point only), or null. */
   readonly fig3: Fig3Overlay | null;
-  /** "ternary 3-point" (the core's name). */
+  /** "ternary 3-point" (the core's name), "your mask (a = 2)". */
   readonly schemeName: string;
-  /** "The ternary 3-point scheme, level 4". */
+  /** "The ternary 3-point scheme, level 4", "Your mask (a = 2), level 3". */
   readonly title: string;
 }
 
