@@ -131,3 +131,32 @@ test('the 3D curve as an OBJ polyline: Fig. 5 at level 4, closed', async ({ page
   expect(csv.text.trim().split('\n').length - 1).toBe(648);
   expect(errors).toEqual([]);
 });
+
+test("a drawn mask (src=mask): every export names and holds Chaikin's mask, not the family", async ({ page }) => {
+  const errors = watchErrors(page);
+  await open2d(page, 'view=2d&lv=3&closed=1&p=0,0;3,0;3,3;0,3&um=1/4,3/4,3/4,1/4&ua=2&src=mask');
+  const svg = await download(page, 'export-svg');
+  expect(svg.file.suggestedFilename()).toBe('mask-a2-L3.svg');
+  expect(svg.text).toContain('<title>Your mask (a = 2), level 3</title>');
+  const json = await download(page, 'export-json');
+  expect(json.file.suggestedFilename()).toBe('mask-a2-L3.json');
+  const j = JSON.parse(json.text);
+  expect([j.scheme, j.points, j.arity, j.level]).toEqual(['your mask (a = 2)', null, 2, 3]);
+  expect(j.mask).toMatchObject({ arity: 2, first: -1, coefficients: ['1/4', '3/4', '3/4', '1/4'], parameter: null });
+  // Chaikin doubles the closed square's 4 points each level: 32 at level 3 (ternary would give 108).
+  expect(j.counts).toEqual([32]);
+  const csv = await download(page, 'export-mask-csv');
+  expect(csv.file.suggestedFilename()).toBe('mask-a2-table.csv');
+  expect(csv.text.trim().split('\n')).toEqual([
+    '# your mask (a = 2): arity 2, first index -1, coefficients 1/4, 3/4, 3/4, 1/4',
+    'new point,lambda_k-1,lambda_k,lambda_k+1',
+    'lambda_2k,1/4,3/4,0',
+    'lambda_2k+1,0,3/4,1/4',
+  ]);
+  await page.goto('./?view=3d&curve=viviani&n=8&L=1,2&um=1/4,3/4,3/4,1/4&ua=2&src=mask');
+  await expect(page.getByTestId('refined-curve')).toHaveAttribute('data-point-count', '32');
+  const obj = await download(page, 'export-obj');
+  expect(obj.file.suggestedFilename()).toBe('mask-a2-L2.obj');
+  expect(obj.text.split('\n')[0]).toBe('# asub: viviani curve, 8 control points, your mask (a = 2), level 2');
+  expect(errors).toEqual([]);
+});
