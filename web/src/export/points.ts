@@ -2,13 +2,25 @@
 // Numbers are written as their shortest round-trip text, so reading them back gives the same doubles.
 
 import { shortest } from '../ui/format';
-import type { MaskFields } from './subject';
 
 export interface PointSet {
   /** Coordinates per point: 2 (the plane) or 3 (space). */
   readonly dim: 2 | 3;
   /** Each shape's points, flat [x0, y0, (z0,) x1, ...]. */
   readonly shapes: readonly Float64Array[];
+}
+
+/** The points JSON's `mask` field (a drawn mask only; the family's files have none). */
+export interface MaskFields {
+  readonly arity: number;
+  /** Index of coefficients[0]. */
+  readonly first: number;
+  /** Exact, as refined: trimmed, the parameter substituted, decimals snapped. */
+  readonly coefficients: readonly string[];
+  /** The shape parameter and its exact value as typed, or null. */
+  readonly parameter: { readonly name: string; readonly value: string | null } | null;
+  /** The editor's mask as typed (URL `um`, `uf`): first null is centred. */
+  readonly typed: { readonly coefficients: readonly string[]; readonly first: number | null };
 }
 
 export interface PointsMeta {

@@ -5,26 +5,13 @@
 import { layoutCsv, layoutLatex, maskLayout, userMaskCaption } from '../scaling';
 import { type AppState, drawnMask, type MaskAtValue, maskParameter } from '../state/state';
 import { exportFileName, maskExportFileName, maskTableFileName } from './names';
-import type { PointsMeta } from './points';
+import type { MaskFields, PointsMeta } from './points';
 
 /** A typed mask as the core refines it: trimmed, its parameter substituted (exact texts). */
 export interface DrawnMask {
   readonly arity: number;
   readonly first: number;
   readonly coefficients: readonly string[];
-}
-
-/** The points JSON's `mask` field (a drawn mask only; the family's files have none). */
-export interface MaskFields {
-  readonly arity: number;
-  /** Index of coefficients[0]. */
-  readonly first: number;
-  /** Exact, as refined: trimmed, parameter substituted, snapped decimals snapped. */
-  readonly coefficients: readonly string[];
-  /** The shape parameter and its exact value as typed, or null. */
-  readonly parameter: { readonly name: string; readonly value: string | null } | null;
-  /** The editor's mask as typed (URL `um`, `uf`): first null is centred. */
-  readonly typed: { readonly coefficients: readonly string[]; readonly first: number | null };
 }
 
 /** The parameter's name, or null (none, or a mask the core will refuse, which then names why). */
