@@ -29,16 +29,17 @@ describe('UserMask', () => {
   it("samples an approximating mask's scaling function exactly, and says when it is only the cascade", () => {
     // Chaikin's mask: the quadratic B-spline on [-1, 2]; the cascade alone gives 1/4, 3/4, 3/4, 1/4 at L = 1.
     const chaikin = new wasm.UserMask(2, ['1/4', '3/4', '3/4', '1/4'], -1);
-    expect(Array.from(chaikin.scalingGrid(1))).toEqual([-1, 2, 5, 1]);
+    expect(Array.from(chaikin.scalingGrid(1))).toEqual([-1, 2, 5]);
+    expect(chaikin.scalingExact()).toBe(true);
     expect(Array.from(chaikin.scalingFunction(1))).toEqual([0.125, 0.5, 0.75, 0.5, 0.125]);
     chaikin.free();
     // No sum rule: no single phi at the integers, so the cascade, flagged 0.
     const noRule = new wasm.UserMask(2, ['1', '0', '1'], -1);
-    expect(noRule.scalingGrid(2)[3]).toBe(0);
+    expect(noRule.scalingExact()).toBe(false);
     expect(noRule.scalingFunction(2).length).toBe(noRule.scalingGrid(2)[2]);
     noRule.free();
     const family = new wasm.Scheme(3, 3);
-    expect(family.scalingGrid(2)[3]).toBe(1);
+    expect(family.scalingExact()).toBe(true);
     family.free();
   });
 

@@ -60,10 +60,10 @@ fn values_of(mask: &Mask, levels: &JsValue) -> Result<Vec<f64>, JsError> {
     crate::scaling_function(mask, levels).map(|phi| phi.values).map_err(js_err)
 }
 
-/// `scalingGrid(levels)` of both classes: `[i_min, a^L, count, exact]` (`exact` 1 or 0).
+/// `scalingGrid(levels)` of both classes: `[i_min, a^L, count]`.
 fn grid_of(mask: &Mask, levels: &JsValue) -> Result<Vec<f64>, JsError> {
     let grid = crate::scaling_grid(mask, u32_arg(levels, "levels")?).map_err(js_err)?;
-    Ok(vec![grid.first, grid.scale, grid.count as f64, f64::from(u8::from(grid.exact))])
+    Ok(vec![grid.first, grid.scale, grid.count as f64])
 }
 
 /// Divided differences of order 1 or 2 of sampled values with step `h` (zero-extended), for

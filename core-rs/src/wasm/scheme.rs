@@ -158,14 +158,19 @@ impl Scheme {
         values_of(self.mask(), &levels)
     }
 
-    /// `[i_min, a^L, count, exact]` for `scalingFunction(levels)`: `x_j = (i_min + j) / a^L`;
-    /// `exact` is 1 (the family is interpolatory: the values are `phi`'s).
+    /// `[i_min, a^L, count]` for `scalingFunction(levels)`: `x_j = (i_min + j) / a^L`.
     #[wasm_bindgen(js_name = scalingGrid)]
     pub fn scaling_grid(
         &self,
         #[wasm_bindgen(unchecked_param_type = "number")] levels: JsValue,
     ) -> Result<Vec<f64>, JsError> {
         grid_of(self.mask(), &levels)
+    }
+
+    /// Whether `scalingFunction` gives `phi` at its points: always (the family is interpolatory).
+    #[wasm_bindgen(js_name = scalingExact)]
+    pub fn scaling_exact(&self) -> bool {
+        crate::integer_values(self.mask()).is_some()
     }
 }
 

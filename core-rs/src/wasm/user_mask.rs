@@ -98,15 +98,21 @@ impl UserMask {
         values_of(&self.evaluated.mask, &levels)
     }
 
-    /// `[i_min, a^L, count, exact]` for `scalingFunction(levels)`: `x_j = (i_min + j) / a^L`;
-    /// `exact` is 1 when the values are `phi`'s, 0 when they are the cascade's approximation
-    /// (`phi` at the integers not found: see [`crate::integer_values`]).
+    /// `[i_min, a^L, count]` for `scalingFunction(levels)`: `x_j = (i_min + j) / a^L`.
     #[wasm_bindgen(js_name = scalingGrid)]
     pub fn scaling_grid(
         &self,
         #[wasm_bindgen(unchecked_param_type = "number")] levels: JsValue,
     ) -> Result<Vec<f64>, JsError> {
         grid_of(&self.evaluated.mask, &levels)
+    }
+
+    /// Whether `scalingFunction` gives `phi` at its points (up to rounding): true for an
+    /// interpolatory mask and for another whose values at the integers were found
+    /// ([`crate::integer_values`]); false when they are the cascade's approximation.
+    #[wasm_bindgen(js_name = scalingExact)]
+    pub fn scaling_exact(&self) -> bool {
+        crate::integer_values(&self.evaluated.mask).is_some()
     }
 }
 

@@ -39,6 +39,7 @@ export interface ScalingCurve {
 interface Cascade {
   scalingFunction(levels: number): Float64Array;
   scalingGrid(levels: number): Float64Array;
+  scalingExact(): boolean;
   supportValues(): Float64Array;
 }
 
@@ -78,7 +79,7 @@ function curveOf(
     supportValues,
     support: support ?? [String(sv[0]), String(sv[1])],
     phi: { xs: gridXs(grid), ys: values },
-    exact: grid[3] === 1,
+    exact: src.scalingExact(),
     derivatives,
     secondJump,
   };

@@ -20,7 +20,7 @@ export function plotLevel(width: number, arity: number, wanted: number, max = MA
   return l;
 }
 
-/** The grid of `scalingGrid(L)` = [i_min, a^L, count, exact]: x_j = (i_min + j) / a^L, in coarse units. */
+/** The grid of `scalingGrid(L)` = [i_min, a^L, count]: x_j = (i_min + j) / a^L, in coarse units. */
 export function gridXs(grid: ArrayLike<number>): Float64Array {
   const [iMin, scale, count] = [grid[0], grid[1], grid[2]];
   const xs = new Float64Array(count);
