@@ -60,3 +60,39 @@ export function roundTo(x: number, resolution: number): number {
   const r = Number(x.toFixed(digits));
   return r === 0 ? 0 : r;
 }
+
+/** Significant digits a number in a message keeps (the core writes its exact numbers in full). */
+export const MESSAGE_DIGITS = 12;
+
+/** A number written with more digits than a reader can take in: a run of digits, with a decimal part. */
+const NUMBER_IN_TEXT = /\d+(?:\.\d+)?/g;
+
+/**
+ * `text` with each number of more than MESSAGE_DIGITS digits shortened, so that a message quoting the
+ * core's exact sum of a mask with 1e400 in it is read at a glance: a long integer part as e-notation
+ * ("1e400", "3.33333333333…e399"), a long decimal part cut after MESSAGE_DIGITS significant digits
+ * ("0.333333333333…"). The ellipsis marks digits left out that are not all zeros.
+ */
+export function shortenNumbers(text: string): string {
+  return text.replace(NUMBER_IN_TEXT, (t) => (t.replace('.', '').length > MESSAGE_DIGITS ? shortNumber(t) : t));
+}
+
+function shortNumber(t: string): string {
+  const [whole, fraction = ''] = t.split('.');
+  const int = whole.replace(/^0+/, '');
+  if (int.length > MESSAGE_DIGITS) {
+    const digits = int + fraction;
+    const kept = digits.slice(0, MESSAGE_DIGITS).replace(/0+$/, '');
+    const more = /[1-9]/.test(digits.slice(MESSAGE_DIGITS)) ? '…' : '';
+    const mantissa = kept.length > 1 ? `${kept[0]}.${kept.slice(1)}` : kept;
+    return `${mantissa}${more}e${int.length - 1}`;
+  }
+  // The first significant digit, and the digits up to MESSAGE_DIGITS of them.
+  const lead = t.search(/[1-9]/);
+  if (lead < 0) return t;
+  let end = lead;
+  for (let n = 0; end < t.length && n < MESSAGE_DIGITS; end++) if (t[end] !== '.') n++;
+  const head = t.slice(0, end);
+  if (/[1-9]/.test(t.slice(end))) return `${head}…`;
+  return head.includes('.') ? head.replace(/\.?0+$/, '') : head;
+}

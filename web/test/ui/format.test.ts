@@ -1,5 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import { formatCoordinate, formatCount } from '../../src/ui/format';
+import { formatCoordinate, formatCount, shortenNumbers } from '../../src/ui/format';
 
 describe('formatCount', () => {
   it('writes an integer as en-US does, without the locale data', () => {
@@ -26,5 +26,24 @@ describe('formatCoordinate', () => {
     expect(formatCoordinate(-2.58e-12, 1000)).toBe('0');
     expect(formatCoordinate(-2.58e-9, 1000)).toBe('-2.58e-9');
     expect(formatCoordinate(1000 * Math.cos(Math.PI / 2), 1000)).toBe('0');
+  });
+});
+
+describe('shortenNumbers', () => {
+  it('writes a long integer in e-notation, with an ellipsis when digits that are not zeros are left out', () => {
+    expect(shortenNumbers(`sum to 1${'0'.repeat(400)}, not 2`)).toBe('sum to 1e400, not 2');
+    expect(shortenNumbers(`3${'3'.repeat(399)}/7`)).toBe('3.33333333333…e399/7');
+    expect(shortenNumbers('-12345678901234567')).toBe('-1.23456789012…e16');
+  });
+
+  it('cuts a long decimal part after 12 significant digits', () => {
+    expect(shortenNumbers(`0.${'3'.repeat(30)}`)).toBe('0.333333333333…');
+    expect(shortenNumbers(`0.000${'0'.repeat(20)}5`)).toBe(`0.000${'0'.repeat(20)}5`);
+    expect(shortenNumbers('1.50000000000000000')).toBe('1.5');
+  });
+
+  it('leaves numbers of 12 digits or fewer and the words alone', () => {
+    const text = 'coefficient 3 ("1/2+*w"): 123456789012 and 3.000e0 after 3 levels';
+    expect(shortenNumbers(text)).toBe(text);
   });
 });
