@@ -134,6 +134,38 @@ test('a tension of 1e300: no lower bound, said so; the refusal goes with it; the
   expect(errors).toEqual([]);
 });
 
+test('a value at which the core would not refine the picture is refused: picture, link and undo stay', async ({
+  page,
+}) => {
+  const errors = watch(page);
+  await page.goto(`./?view=2d&lv=3&closed=1&${SQUARE}&${TENSION}&src=mask&pv=1/16`);
+  await expect(refined(page)).toHaveAttribute('data-point-count', '32');
+  await expect(page.getByTestId('undo')).toBeDisabled();
+  const value = page.getByTestId('param-value');
+  const control = page.getByTestId('param-control');
+  for (const typed of ['1e308', '1e400']) {
+    await value.fill(typed);
+    await value.press('Enter');
+    const notice = control.getByTestId('notice');
+    await expect(notice).toContainText(`At w = ${typed} the mask's weights are too large`);
+    await expect(notice).toContainText('overflow');
+    await expect(notice).toContainText('It stays 1/16.');
+    await expect(value).toHaveValue('1/16');
+  }
+  await expect(refined(page)).toHaveAttribute('data-point-count', '32');
+  await expect(page.getByTestId('notice').filter({ hasText: 'The core refused' })).toHaveCount(0);
+  await page.waitForTimeout(800); // the link is written within about 500 ms: it must still say 1/16
+  expect(param(page, 'pv')).toBe('1/16');
+  await expect(page.getByTestId('undo')).toBeDisabled();
+  // A value the core takes is an edit as before.
+  await value.fill('1/8');
+  await value.press('Enter');
+  await expect.poll(() => param(page, 'pv')).toBe('1/8');
+  await expect(control.getByTestId('notice')).toHaveCount(0);
+  await expect(page.getByTestId('undo')).toBeEnabled();
+  expect(errors).toEqual([]);
+});
+
 test('a new mask in the editor is an edit: undo brings back the one it replaced', async ({ page }) => {
   const errors = watch(page);
   await page.goto(`./?view=2d&lv=3&closed=1&${SQUARE}&${CHAIKIN}&src=mask`);

@@ -155,6 +155,43 @@ export function maskErrorAt(m: MaskSpec, value: string | null): string | null {
   }
 }
 
+/** A polygon as the refusal of its refinement depends on it: its point count and largest |coordinate|. */
+export interface RefineProbe {
+  readonly count: number;
+  readonly largest: number;
+}
+
+/**
+ * The core's message when it would refuse to refine polygons like `probes` `levels` times with the
+ * mask at `value`, or null. Before it refines, the core refuses coordinates that could overflow: the
+ * largest |x| times each level's growth, the mask's largest absolute row sum (a tension of 1e308 makes
+ * it infinite). That depends only on the count and the largest coordinate, so a polygon of `count`
+ * numbers of which one is `largest` (one coordinate a point: half the work of the 2D picture) gets the
+ * same answer as the picture; one probe of each count, at its largest.
+ */
+export function maskRefineErrorAt(
+  m: MaskSpec,
+  value: string | null,
+  probes: readonly RefineProbe[],
+  levels: number,
+  closed: boolean,
+): string | null {
+  const largest = new Map<number, number>();
+  for (const p of probes) largest.set(p.count, Math.max(largest.get(p.count) ?? 0, Math.abs(p.largest)));
+  try {
+    const mask = userMaskAt(m, value);
+    for (const [count, x] of largest) {
+      if (x === 0 || levels === 0) continue;
+      const coords = new Float64Array(count);
+      coords[0] = x;
+      mask.refineInWorkspace(coords, 1, levels, closed);
+    }
+    return null;
+  } catch (e) {
+    return messageOf(e);
+  }
+}
+
 /** The scheme the views draw: the mask when there is one, else the family (points, arity). Throws the core's Error. */
 export function drawingSchemeOf(points: number, arity: number, mask: MaskAt | null): DrawingScheme {
   return mask ? userMaskAt(mask, mask.value) : schemeOf(points, arity);

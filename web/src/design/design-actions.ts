@@ -4,17 +4,11 @@
 
 import { maskErrorAt } from '../core/schemes';
 import type { Actions } from '../state/actions';
-import { budgetProblem, type Refusal } from '../state/budget';
+import { maskDrawProblem as drawProblem, maskOverflowProblem, type Refusal } from '../state/budget';
 import { type AppState, drawnMask, paramValueProblem, type UserMaskSpec } from '../state/state';
+import { shortenNumbers } from '../ui/format';
 
 const get = (actions: Actions): AppState => actions.store.get();
-
-/** Why the mask at `value` cannot be drawn with the current picture, or null. */
-function drawProblem(s: AppState, mask: UserMaskSpec, value: string | null): Refusal {
-  const err = maskErrorAt(mask, value);
-  if (err) return `This mask cannot be drawn: ${err}.`;
-  return budgetProblem(s.shapes, mask.arity, s.levels, s.closed);
-}
 
 /** Draws the editor's mask in every view (`mask`) or the family's scheme (`family`). */
 export function setSource(actions: Actions, source: AppState['source']): Refusal {
@@ -38,7 +32,11 @@ export function setParamValue(actions: Actions, text: string, opts: { live?: boo
   if (!s.userMask) return 'There is no mask to give a value to.';
   if (value === s.paramValue) return null;
   const err = maskErrorAt(s.userMask, value);
-  if (err) return `Not used: ${err}.`;
+  if (err) return shortenNumbers(`Not used: ${err}.`);
+  // Drawn, the value must also let the core refine the picture (checked before it is taken).
+  const overflow = s.source === 'mask' ? maskOverflowProblem(s, s.userMask, value) : null;
+  const kept = s.paramValue === null ? 'The parameter keeps no value.' : `It stays ${s.paramValue}.`;
+  if (overflow) return `Not used: ${overflow} ${kept}`;
   actions.store.set({ ...s, paramValue: value }, { key: opts.live ? 'param' : undefined });
   return null;
 }

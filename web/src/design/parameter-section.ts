@@ -3,7 +3,7 @@
 
 import type { Actions } from '../state/actions';
 import type { AppState } from '../state/state';
-import { maskParameter } from '../state/state';
+import { maskParameter, paramValueProblem } from '../state/state';
 import { h, NoticeSlot, setProp, setText } from '../ui/dom';
 import { setParamValue } from './design-actions';
 import { type ParameterRange, readRange } from './parameter-range';
@@ -78,7 +78,14 @@ export class ParameterSection {
   }
 
   private typed(): void {
-    this.notice.set(setParamValue(this.actions, this.valueIn.value));
+    const text = this.valueIn.value;
+    const why = setParamValue(this.actions, text);
+    this.notice.set(why);
+    // A value the core refused gives way to the one still drawn (the notice quotes it); text that
+    // is not a value stays, to be corrected.
+    if (why && paramValueProblem(text.trim().replace(/^\+/, '')) === null) {
+      this.valueIn.value = this.actions.store.get().paramValue ?? '';
+    }
   }
 
   update(s: AppState): void {

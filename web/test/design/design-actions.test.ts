@@ -67,4 +67,31 @@ describe('the parameter value', () => {
     expect(store.get()).toBe(before);
     expect(setParamValue(setup().actions, '1/2')).toMatch(/no mask/);
   });
+
+  it('refuses a value at which the core would not refine the drawn picture: the picture and undo stay', () => {
+    const tension = { arity: 2, coefficients: ['-w', '0', '1/2+w', '1', '1/2+w', '0', '-w'], first: -3 };
+    const { store, actions } = setup({ userMask: tension, paramValue: '1/16', source: 'mask' });
+    const before = store.get();
+    for (const value of ['1e308', '1e400', '1e300']) {
+      const why = setParamValue(actions, value);
+      expect(why).toContain(`At w = ${value} the mask's weights are too large to refine this picture 3 levels`);
+      expect(why).toContain('overflow');
+      expect(why).toContain('It stays 1/16.');
+    }
+    expect(store.get()).toBe(before);
+    expect(actions.undo()).toBe(false);
+    // A value that fits is taken as before.
+    expect(setParamValue(actions, '1/8')).toBeNull();
+    expect(store.get().paramValue).toBe('1/8');
+  });
+
+  it('takes a value the drawn picture cannot refine while the family is drawn (only the editor uses it)', () => {
+    const tension = { arity: 2, coefficients: ['-w', '0', '1/2+w', '1', '1/2+w', '0', '-w'], first: -3 };
+    const { store, actions } = setup({ userMask: tension, paramValue: '1/16' });
+    expect(setParamValue(actions, '1e308')).toBeNull();
+    expect(store.get().paramValue).toBe('1e308');
+    // ...and drawing it then is refused, saying why.
+    expect(setSource(actions, 'mask')).toMatch(/^At w = 1e308 the mask's weights are too large/);
+    expect(store.get().source).toBe('family');
+  });
 });
