@@ -82,8 +82,9 @@ function shortNumber(t: string): string {
   const int = whole.replace(/^0+/, '');
   if (int.length > MESSAGE_DIGITS) {
     const digits = int + fraction;
-    const kept = digits.slice(0, MESSAGE_DIGITS).replace(/0+$/, '');
+    // Trailing zeros go only when every digit left out is a zero too: 1e400, but 1.00000000000…e400.
     const more = /[1-9]/.test(digits.slice(MESSAGE_DIGITS)) ? '…' : '';
+    const kept = more ? digits.slice(0, MESSAGE_DIGITS) : digits.slice(0, MESSAGE_DIGITS).replace(/0+$/, '');
     const mantissa = kept.length > 1 ? `${kept[0]}.${kept.slice(1)}` : kept;
     return `${mantissa}${more}e${int.length - 1}`;
   }

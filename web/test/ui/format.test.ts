@@ -34,6 +34,7 @@ describe('shortenNumbers', () => {
     expect(shortenNumbers(`sum to 1${'0'.repeat(400)}, not 2`)).toBe('sum to 1e400, not 2');
     expect(shortenNumbers(`3${'3'.repeat(399)}/7`)).toBe('3.33333333333…e399/7');
     expect(shortenNumbers('-12345678901234567')).toBe('-1.23456789012…e16');
+    expect(shortenNumbers(`1${'0'.repeat(399)}1`)).toBe('1.00000000000…e400');
   });
 
   it('cuts a long decimal part after 12 significant digits', () => {
