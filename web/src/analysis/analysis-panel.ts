@@ -10,7 +10,7 @@ import type { Actions } from '../state/actions';
 import { type AppState, drawnMask, type UserMaskSpec } from '../state/state';
 import type { Store } from '../state/store';
 import { h, NoticeSlot } from '../ui/dom';
-import { subscript } from '../ui/format';
+import { shortenNumbers, subscript } from '../ui/format';
 import { analysisClient } from './analysis-client';
 import type { AnalysisJob } from './analysis-protocol';
 import { jobKey } from './analysis-protocol';
@@ -98,11 +98,15 @@ export class AnalysisPanel {
   private shownMask: UserMaskSpec | null = null;
   private shownValue: string | null = null;
   private wantedMask = '';
+  /** The link's mask while the page's notice of the link already says why the core refused it. */
+  private explainedMask: UserMaskSpec | null;
 
   constructor(
     private store: Store,
     private actions: Actions,
+    opts: AnalysisPanelOptions = {},
   ) {
+    this.explainedMask = opts.linkMaskExplained ? store.get().userMask : null;
     this.schemeTitle = h('p', { class: 'scheme-title' });
     this.schemeBody = h('div', { class: 'analysis-body' });
     this.scheme = h(
@@ -274,7 +278,7 @@ export class AnalysisPanel {
     const value = name.value === null ? null : (this.store.get().paramValue ?? '0');
     const problem = maskErrorAt(spec, value);
     if (problem) {
-      this.notice.set(`This mask was not analysed: ${problem}. The previous result is kept.`);
+      this.notice.set(shortenNumbers(`This mask was not analysed: ${problem}. The previous result is kept.`));
       return;
     }
     this.notice.set(this.actions.setMask(spec, value));
@@ -294,8 +298,11 @@ export class AnalysisPanel {
     this.fill(m);
     // A mask from the URL has not been checked by the core yet.
     const problem = maskErrorAt(m, s.paramValue);
+    // Said once: by the link's notice while the editor holds the link's mask, else here.
+    const explained = m === this.explainedMask;
+    if (!explained) this.explainedMask = null;
     if (problem) {
-      this.notice.set(`The mask in this link was not analysed: ${problem}.`);
+      if (!explained) this.notice.set(shortenNumbers(`The mask in this link was not analysed: ${problem}.`));
       return;
     }
     const job: AnalysisJob = {
@@ -314,7 +321,7 @@ export class AnalysisPanel {
       this.result.classList.remove('busy');
       if (!o.ok) {
         this.result.dataset.state = 'error';
-        this.notice.set(`This mask was not analysed: ${o.message}.`);
+        this.notice.set(shortenNumbers(`This mask was not analysed: ${o.message}.`));
         return;
       }
       const shown = shownAnalysis(o.json);
@@ -363,8 +370,18 @@ export class AnalysisPanel {
   }
 }
 
-export function mountAnalysisPanel(el: HTMLElement, store: Store, actions: Actions): AnalysisPanel {
-  const p = new AnalysisPanel(store, actions);
+export interface AnalysisPanelOptions {
+  /** The page's notice of the link says why the core refused the link's mask: the editor does not repeat it. */
+  readonly linkMaskExplained?: boolean;
+}
+
+export function mountAnalysisPanel(
+  el: HTMLElement,
+  store: Store,
+  actions: Actions,
+  opts: AnalysisPanelOptions = {},
+): AnalysisPanel {
+  const p = new AnalysisPanel(store, actions, opts);
   el.append(p.el);
   return p;
 }
