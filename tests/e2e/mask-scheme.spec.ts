@@ -114,16 +114,20 @@ test('a tension of 1e300: no lower bound, said so; the refusal goes with it; the
 }) => {
   // Its analysis has no finite lower Hölder bound (null in the JSON), which threw in the panel and
   // left the previous value's rows or "Computing…"; level 1 reaches 4e300, which the fit wrote
-  // into the link's view box, beyond what a link may hold.
+  // into the link's view box, beyond what a link may hold. Level 1 is the most the core refines at
+  // this value (a link at level 4 draws the family: see the next test).
   const errors = watch(page);
-  await page.goto(`./?view=2d&lv=4&closed=1&${SQUARE}&${TENSION}&src=mask&pv=1e300`);
+  await page.goto(`./?view=2d&lv=1&closed=1&${SQUARE}&${TENSION}&src=mask&pv=1e300`);
   const panel = page.getByTestId('smoothness');
   await expect(panel.locator('[data-fact="holder"]')).toHaveText(/^≤ .* \(no finite lower bound\)$/);
   await expect(panel.locator('[data-fact="tightness"]')).toContainText('not finite');
-  const refusal = page.getByTestId('notice').filter({ hasText: 'The core refused' });
-  await expect(refusal).toContainText("the mask's weights are too large");
+  await expect(refined(page)).toHaveAttribute('data-point-count', String(4 * 2));
   const box = (param(page, 'vb') ?? '').split(',').map(Number);
   expect(box.length === 4 && box.every((x) => Math.abs(x) <= 1e12)).toBe(true);
+  // More levels are refused by the core as the picture is made: a notice while it lasts.
+  await page.getByTestId('scheme-levels').fill('4');
+  const refusal = page.getByTestId('notice').filter({ hasText: 'The core refused' });
+  await expect(refusal).toContainText("the mask's weights are too large");
   await page.getByTestId('param-value').fill('1/16');
   await page.getByTestId('param-value').press('Enter');
   await expect(panel.getByTestId('smoothness-class')).toHaveAttribute('data-class', /^C\^1/);
@@ -163,6 +167,38 @@ test('a value at which the core would not refine the picture is refused: picture
   await expect.poll(() => param(page, 'pv')).toBe('1/8');
   await expect(control.getByTestId('notice')).toHaveCount(0);
   await expect(page.getByTestId('undo')).toBeEnabled();
+  expect(errors).toEqual([]);
+});
+
+test('a link whose mask the core refuses draws the family, says why once, and keeps the mask', async ({ page }) => {
+  const errors = watch(page);
+  const cases: [string, string, RegExp][] = [
+    ['um=1,1,1&ua=2', '1, 1, 1', /sum to 3, not to the arity 2/],
+    [TENSION, '-w, 0, 1/2+w, 1, 1/2+w, 0, -w', /parameter w and no value/],
+    [`${TENSION}&pv=1e308`, '-w, 0, 1/2+w, 1, 1/2+w, 0, -w', /At w = 1e308 the mask's weights are too large/],
+    ['um=1e400,1&ua=2', '1e400, 1', /sum to 1\.00000000000…e400, not to the arity 2/],
+  ];
+  for (const [q, coefficients, why] of cases) {
+    await page.goto(`./?view=2d&lv=3&closed=1&${SQUARE}&${q}&src=mask`);
+    // The family (a = 3) is drawn, and every readout says so.
+    await expect(refined(page)).toHaveAttribute('data-point-count', String(4 * 3 ** 3));
+    await expect(page.getByTestId('drawn-scheme')).toHaveText('Every view draws the 3-point scheme with a = 3.');
+    await expect(page.getByTestId('mask-draw')).not.toBeChecked();
+    await expect(page.getByTestId('scheme-name')).toHaveText('The ternary 3-point scheme');
+    await expect(page.locator('[data-testid="level-count"][data-level="3"]')).toHaveAttribute('data-count', '108');
+    // One notice says why, with its numbers shortened, and it can be dismissed.
+    const said = page.getByTestId('notice').filter({ hasText: why });
+    await expect(said).toHaveCount(1);
+    await expect(said).toContainText('Drawing the 3-point scheme with a = 3 instead; the mask stays in the editor.');
+    expect((await said.innerText()).length).toBeLessThan(500);
+    await expect(page.getByTestId('notice').filter({ hasText: /The core refused|was not analysed/ })).toHaveCount(0);
+    await said.getByTestId('dismiss-notice').click();
+    await expect(said).toHaveCount(0);
+    // The mask stays in the editor and the link, to be corrected; the link no longer asks to draw it.
+    await expect(page.getByTestId('mask-coefficients')).toHaveValue(coefficients);
+    await expect.poll(() => param(page, 'src')).toBeNull();
+    expect(param(page, 'um')).not.toBeNull();
+  }
   expect(errors).toEqual([]);
 });
 

@@ -5,6 +5,7 @@ import './analysis/analysis.css';
 import { mountAnalysisPanel } from './analysis';
 import { copyLink } from './app/copy-link';
 import { linkOf as fullLink, plainLink, readLink } from './app/link';
+import { drawableLink } from './app/link-mask';
 import { urlSync } from './app/url-sync';
 import { type ViewLoader, viewSwitcher } from './app/view-switcher';
 import { mountEmbedChrome, SharePanel, showLocks } from './classroom';
@@ -104,7 +105,7 @@ async function main(): Promise<void> {
   const app = document.getElementById('app') as HTMLElement;
   if (!(await loadCoreOrExplain(app, loadCore))) return;
 
-  const parsed = await readLink(location.search, location.hash);
+  const parsed = drawableLink(await readLink(location.search, location.hash));
   const store = new Store(parsed.state);
   // A shared link's locks hold for every change, whatever makes it (state/locks.ts).
   // A story step that no longer fits the picture (fewer levels, a deleted vertex) ends the story.
@@ -127,7 +128,7 @@ async function main(): Promise<void> {
   const exportPanel = new ExportPanel(() => store.get());
   panel.showControls(store.get());
   side.append(panel.el, exportPanel.el, analysis, design);
-  mountAnalysisPanel(analysis, store, actions);
+  mountAnalysisPanel(analysis, store, actions, { linkMaskExplained: parsed.maskRefused });
 
   const sync = urlSync(
     () => store.get(),
