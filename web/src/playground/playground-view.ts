@@ -8,7 +8,7 @@ import { toWorld } from '../draw/plane';
 import type { AppState } from '../state/state';
 import type { Store } from '../state/store';
 import { h, NoticeSlot, setAttr, setProp } from '../ui/dom';
-import { roundTo } from '../ui/format';
+import { roundTo, shortenNumbers } from '../ui/format';
 import { drawCurvesOn } from './curves-layer';
 import {
   addPoint,
@@ -331,7 +331,7 @@ export class Playground {
     const picture = refinePicture(this.refiner, s, { ...view, width, height });
     this.levelData = picture.levelData;
     drawCurvesOn(this.stage, s, picture, this.dragging);
-    this.editNotice.follow(picture.error ? `The core refused: ${picture.error}` : null);
+    this.editNotice.follow(picture.error ? shortenNumbers(`The core refused: ${picture.error}`) : null);
   }
 
   /** The SVG layer: control points, the hovered stencil, the Fig. 3 construction. */
