@@ -4,6 +4,7 @@
 // stays valid until at least `LIMIT` other keys have been asked for after it.
 
 import { Scheme, UserMask } from '@asub/wasm';
+import { type ExactMask, oldPointResidue } from './old-points';
 
 export type { Scheme, UserMask };
 
@@ -195,6 +196,32 @@ export function maskRefineErrorAt(
 /** The scheme the views draw: the mask when there is one, else the family (points, arity). Throws the core's Error. */
 export function drawingSchemeOf(points: number, arity: number, mask: MaskAt | null): DrawingScheme {
   return mask ? userMaskAt(mask, mask.value) : schemeOf(points, arity);
+}
+
+/** Per mask object, its exact coefficients (read once: a drag asks each frame). */
+const exactMasks = new WeakMap<UserMask, ExactMask>();
+
+function exactMaskOf(m: UserMask): ExactMask {
+  let e = exactMasks.get(m);
+  if (!e) {
+    e = { arity: m.arity(), first: m.firstIndex(), coefficients: m.coefficients() };
+    exactMasks.set(m, e);
+  }
+  return e;
+}
+
+/**
+ * The residue modulo the arity of the old points of level `level` of what the views draw, or null
+ * when it keeps none (an approximating mask, or one the core refuses: nothing is drawn then). The
+ * family's schemes interpolate and their one-sided ends keep the end points: residue 0.
+ */
+export function drawnOldPoints(mask: MaskAt | null, level: number, closed: boolean): number | null {
+  if (!mask) return 0;
+  try {
+    return oldPointResidue(exactMaskOf(userMaskAt(mask, mask.value)), level, closed);
+  } catch {
+    return null;
+  }
 }
 
 /** A cache key for what `drawingSchemeOf` returns. */

@@ -3,6 +3,7 @@
 // nothing here reads the state or the DOM.
 
 import { curveCatmullRom, curveCatmullRomClosed, line } from 'd3-shape';
+import { isOldPoint } from '../core/old-points';
 import type { Hidden, Shape } from '../state/plane';
 import {
   COMPARE_STYLE,
@@ -50,6 +51,12 @@ export interface Scene {
   readonly compare: readonly Float64Array[] | null;
   /** Control shapes, when comparing with Catmull-Rom. */
   readonly catmullRom: readonly Shape[] | null;
+  /**
+   * Which points of level L are old (kept from level L-1): those whose index is this modulo the
+   * arity; null when the scheme keeps none (an approximating mask: every point is new). Absent: 0,
+   * the family's (core/old-points.ts finds it for a mask).
+   */
+  readonly oldPoints?: number | null;
 }
 
 /**
@@ -129,16 +136,20 @@ function drawComparison(surface: Surface, scene: Scene): void {
   }
 }
 
-/** Old points (kept from level L-1: every a-th vertex) as dark squares, new points as light circles. */
+/**
+ * Old points (kept from level L-1: every a-th vertex, when the scheme keeps any) as dark squares,
+ * new points as light circles.
+ */
 function drawMarks(surface: Surface, scene: Scene): void {
   const { view, arity, levels } = scene;
+  const residue = scene.oldPoints === undefined ? 0 : scene.oldPoints;
   const each = (old: boolean, p: PathSink): void => {
     for (const s of scene.shapes) {
       const c = s[levels];
       if (!c) continue;
       const n = c.length >> 1;
       for (let i = 0; i < n; i++) {
-        if ((i % arity === 0) !== old) continue;
+        if (isOldPoint(i, arity, residue) !== old) continue;
         const x = view.x + view.k * c[2 * i];
         const y = view.y - view.k * c[2 * i + 1];
         if (old) p.rect(x - OLD_MARK_HALF, y - OLD_MARK_HALF, 2 * OLD_MARK_HALF, 2 * OLD_MARK_HALF);
@@ -151,7 +162,8 @@ function drawMarks(surface: Surface, scene: Scene): void {
   };
   surface.group({ class: 'marks' }, () => {
     surface.path(NEW_MARK, (p) => each(false, p), { class: 'new-points' });
-    surface.path(OLD_MARK, (p) => each(true, p), { class: 'old-points' });
+    // An approximating mask moves every point: no square would be true.
+    if (residue !== null) surface.path(OLD_MARK, (p) => each(true, p), { class: 'old-points' });
   });
 }
 

@@ -4,7 +4,7 @@
 
 import './export.css';
 import { familyMask, trimmedUserMask } from '../core/family-mask';
-import { drawingSchemeOf, schemeOf } from '../core/schemes';
+import { drawingSchemeOf, drawnOldPoints, schemeOf } from '../core/schemes';
 import { familyLayout, layoutCsv, layoutLatex } from '../scaling';
 import { type AppState, drawnMask, type MaskAtValue, type ViewName } from '../state/state';
 import { h, NoticeSlot, setProp } from '../ui/dom';
@@ -63,6 +63,7 @@ const maskScheme: MaskSource = (m) => {
   return {
     refine: (c, dim, levels, closed) => scheme.refine(c, dim, levels, closed),
     name: () => maskName(m),
+    oldPoints: (level, closed) => drawnOldPoints(m, level, closed),
   };
 };
 

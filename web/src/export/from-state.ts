@@ -15,6 +15,8 @@ import { schemePhrase, titleCase } from './subject';
 export interface RefiningScheme {
   refine(coords: Float64Array, dim: number, levels: number, closed: boolean): Float64Array;
   name(): string;
+  /** Which points of level `level` are old (the Scene's `oldPoints`); absent: the family's, 0. */
+  oldPoints?(level: number, closed: boolean): number | null;
 }
 
 export type SchemeSource = (points: number, arity: number) => RefiningScheme;
@@ -94,6 +96,7 @@ export function scene2dFromState(
     shapes,
     compare,
     catmullRom: s.compare.kind === 'catmull-rom' ? s.shapes : null,
+    oldPoints: scheme.oldPoints ? scheme.oldPoints(s.levels, s.closed) : 0,
     fig3: fig3Overlay(s, s.shapes, s.fig3),
     schemeName: scheme.name(),
     title: `${titleCase(phrase)}, level ${s.levels}`,

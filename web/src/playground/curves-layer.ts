@@ -2,9 +2,10 @@
 // attributes that tests and tools read (point counts per level, the points drawn, the world ->
 // screen map).
 
+import { drawnOldPoints } from '../core/schemes';
 import { canvasSurface } from '../draw/canvas-surface';
 import { drawScene, type Scene } from '../draw/plane';
-import { type AppState, drawnArity } from '../state/state';
+import { type AppState, drawnArity, drawnMask } from '../state/state';
 import { setAttr } from '../ui/dom';
 import { LevelsLayer } from './levels-layer';
 import { ProgressiveCanvas } from './progressive-canvas';
@@ -31,6 +32,8 @@ export function drawCurvesOn(stage: Stage, s: AppState, picture: Picture, draggi
   const layer = dragLayers.get(stage) ?? null;
   const { canvas, view, width, height } = stage;
   const levels = s.levels;
+  // A story shows the levels up to its step.
+  const shown = s.story ? shownLevel(s.story) : levels;
   const counts = drawnCounts(s, picture.levelData);
   const dpr = canvas.width / width || 1;
   const ctx = canvas.getContext('2d');
@@ -43,13 +46,13 @@ export function drawCurvesOn(stage: Stage, s: AppState, picture: Picture, draggi
       view,
       closed: s.closed,
       arity: drawnArity(s),
-      // A story shows the levels up to its step.
-      levels: s.story ? shownLevel(s.story) : levels,
+      levels: shown,
       hide: s.hide,
       shapes: picture.levelData.map((levels) => levels.map((l) => l.coords)),
       counts: picture.levelData.map((levels) => levels.map((l) => l.count)),
       compare: picture.compare?.map((l) => l.coords) ?? null,
       catmullRom: s.compare.kind === 'catmull-rom' ? s.shapes : null,
+      oldPoints: drawnOldPoints(drawnMask(s), shown, s.closed),
     };
     const copied = layer?.draw(ctx, scene, dpr) === true;
     let frames = progressive.get(stage);

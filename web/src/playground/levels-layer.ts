@@ -20,8 +20,8 @@ const sameParts = (a: readonly Float64Array[], b: readonly Float64Array[]): bool
 
 /** Everything else the levels' pixels depend on. */
 function levelKey(scene: Scene, width: number, height: number, dpr: number): string {
-  const { view, closed, arity, levels, hide, counts } = scene;
-  const parts = [width, height, dpr, view.k, view.x, view.y, closed, arity, levels];
+  const { view, closed, arity, levels, hide, counts, oldPoints } = scene;
+  const parts = [width, height, dpr, view.k, view.x, view.y, closed, arity, levels, oldPoints];
   return `${parts.join('|')}|${JSON.stringify(hide)}|${counts?.map((c) => c.join(',')).join(';') ?? ''}`;
 }
 

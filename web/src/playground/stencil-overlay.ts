@@ -1,7 +1,8 @@
 // The stencil of the hovered refined point: the coarse points that made it, joined to it, with
 // their exact weights, and the same as a formula in the readout under the stage.
 
-import { stencil } from '../core/schemes';
+import { isOldPoint } from '../core/old-points';
+import { drawnOldPoints, stencil } from '../core/schemes';
 import { toScreen, type View } from '../draw/plane';
 import { type AppState, drawnArity, drawnMask } from '../state/state';
 import { h } from '../ui/dom';
@@ -116,7 +117,7 @@ export function renderStencil(
   });
   g.append('circle').attr('cx', fx).attr('cy', fy).attr('r', 5).attr('class', 'stencil-fine');
 
-  const old = !drawnMask(s) && hover.index % drawnArity(s) === 0;
+  const old = isOldPoint(hover.index, drawnArity(s), drawnOldPoints(drawnMask(s), hover.level, s.closed));
   const lvlName = hover.level - 1 === 0 ? 'control point' : `level-${hover.level - 1} point`;
   const title = `Level ${hover.level}, point ${hover.index} (polygon ${hover.shape + 1}), `;
   const formula = st.indices
