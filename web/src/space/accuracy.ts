@@ -4,11 +4,12 @@
 // curve.
 //
 // Two numbers per level, because they answer different questions:
-//   vertexError  - the largest distance from a refined vertex to the curve. The schemes are
-//                  interpolatory, so every vertex of level L is still a vertex of level L + 1 and
+//   vertexError  - the largest distance from a refined vertex to the curve. For an interpolatory
+//                  scheme (the family's) every vertex of level L is still a vertex of level L + 1 and
 //                  this can only grow with L; it settles at the distance between the scheme's limit
 //                  curve and the exact one, which falls as the sampling gets denser (more control
-//                  points), at the rate of the scheme's polynomial reproduction.
+//                  points), at the rate of the scheme's polynomial reproduction. An approximating
+//                  mask moves every vertex each level: this then only tends to that distance.
 //   polygonError - the largest distance from any point of the drawn polygon (vertices and points
 //                  along its edges) to the curve. This is what the eye sees, and it falls with L
 //                  toward the same limit: the chords' sag disappears.

@@ -22,7 +22,13 @@ export type SchemeFactory = (
   points: number,
   arity: number,
   mask?: MaskAt | null,
-) => { refine: Refine; name: string; dispose(): void };
+) => {
+  refine: Refine;
+  name: string;
+  dispose(): void;
+  /** Whether it keeps every level's points in the next (absent: it does, as the family's schemes). */
+  interpolatory?: boolean;
+};
 
 export interface SpaceGeometry {
   readonly control: Float64Array;
@@ -34,6 +40,8 @@ export interface SpaceGeometry {
   readonly schemeName: string;
   /** Why nothing was refined (an invalid N, a pair). */
   readonly schemeError: string | null;
+  /** Whether the scheme drawn interpolates (what the accuracy note says of the vertices). */
+  readonly interpolatory: boolean;
 }
 
 /** Points in the exact-curve overlay. */
@@ -70,11 +78,13 @@ export function computeGeometry(state: SpaceViewState, makeScheme: SchemeFactory
   const refined = new Map<number, Float64Array>([[0, control]]);
   let schemeName = state.mask ? `your mask (a = ${state.mask.arity})` : `${state.points}-point, a = ${state.arity}`;
   let schemeError: string | null = null;
+  let interpolatory = true;
   const count = levelCount(state, control);
   let large = state.levels.filter((l) => count(l) > PAGE_REFINED_POINTS && count(l) <= MAX_REFINED_POINTS);
   try {
     const scheme = makeScheme(state.points, state.arity, state.mask ?? null);
     schemeName = scheme.name;
+    interpolatory = scheme.interpolatory ?? true;
     try {
       // Only small levels on the page, so that it stays quick; levels over the budget are not
       // refined at all (their panels say so).
@@ -88,7 +98,7 @@ export function computeGeometry(state: SpaceViewState, makeScheme: SchemeFactory
     for (const level of [...refined.keys()]) if (level > 0) refined.delete(level);
     large = [];
   }
-  return { control, refined, large, exact, schemeName, schemeError };
+  return { control, refined, large, exact, schemeName, schemeError, interpolatory };
 }
 
 /** Points of level `l` of a closed curve: `n a^l`, with the mask's arity when a mask refines. */

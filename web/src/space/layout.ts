@@ -12,6 +12,8 @@ export interface SpaceLayout {
   readonly errorTable: HTMLTableElement;
   readonly errorPlot: SVGSVGElement;
   readonly schemeLine: HTMLElement;
+  /** What the accuracy numbers mean, worded for the scheme drawn ({@link errorNoteText}). */
+  readonly errorNote: HTMLElement;
 }
 
 const el = <K extends keyof HTMLElementTagNameMap>(tag: K, cls: string, text?: string): HTMLElementTagNameMap[K] => {
@@ -24,10 +26,24 @@ const el = <K extends keyof HTMLElementTagNameMap>(tag: K, cls: string, text?: s
 const HELP =
   'Drag to turn the view; drag a control point to move it in the view plane; wheel or pinch to zoom. ' +
   'With a panel focused: arrow keys turn, + and − zoom, 0 resets.';
-const ERROR_NOTE =
-  'Vertices: the farthest refined vertex from the exact curve. The schemes interpolate, so this settles at the gap ' +
-  'between the limit curve and the exact one; more samples shrink it. Polygon: the farthest point of the drawn ' +
-  'polygon (vertices and edge midpoints); it falls with the level as the chords straighten onto the limit curve.';
+const POLYGON_NOTE =
+  'Polygon: the farthest point of the drawn polygon (vertices and edge midpoints); it falls with the level as the ' +
+  'chords straighten onto the limit curve.';
+
+/**
+ * The note under the accuracy table. Only an interpolatory scheme keeps its vertices from level to
+ * level, so only for one is the vertex distance sure to settle at the limit curve's gap; an
+ * approximating mask (Chaikin, a B-spline) moves every vertex, the control points included.
+ */
+export function errorNoteText(interpolatory: boolean): string {
+  const vertices = interpolatory
+    ? 'The scheme drawn interpolates (each level keeps the vertices of the one before), so this only grows with ' +
+      'the level and settles at the gap between the limit curve and the exact one; more samples shrink it.'
+    : 'The mask drawn does not interpolate: each level moves every vertex, the control points on the curve ' +
+      'included, so this tends to the gap between the limit curve and the exact one as the vertices close in on ' +
+      'the limit curve; more samples shrink it.';
+  return `Vertices: the farthest refined vertex from the exact curve. ${vertices} ${POLYGON_NOTE}`;
+}
 
 /** Builds the layout around the given controls and point table. */
 export function spaceLayout(controls: HTMLElement, pointTable: HTMLElement): SpaceLayout {
@@ -54,9 +70,11 @@ export function spaceLayout(controls: HTMLElement, pointTable: HTMLElement): Spa
   const pointsBox = el('div', 'space-point-box');
   pointsBox.append(pointTable);
   const side = el('div', 'space-side');
-  side.append(schemeLine, errorTable, errorPlot, el('p', 'space-error-note', ERROR_NOTE), pointsBox);
+  const errorNote = el('p', 'space-error-note', errorNoteText(true));
+  errorNote.dataset.testid = 'space-error-note';
+  side.append(schemeLine, errorTable, errorPlot, errorNote, pointsBox);
   const body = el('div', 'space-body');
   body.append(panelsHost, side);
   root.append(controls, notice, body, el('p', 'space-help', HELP));
-  return { root, notice, noticeText, dismiss, panelsHost, errorTable, errorPlot, schemeLine };
+  return { root, notice, noticeText, dismiss, panelsHost, errorTable, errorPlot, schemeLine, errorNote };
 }

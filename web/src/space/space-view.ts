@@ -20,7 +20,7 @@ import {
   type SpaceGeometry,
 } from './geometry';
 import { attachGestures, type GestureHost } from './gestures';
-import { type SpaceLayout, spaceLayout } from './layout';
+import { errorNoteText, type SpaceLayout, spaceLayout } from './layout';
 import {
   drawPanels,
   ensurePanels,
@@ -209,6 +209,7 @@ class SpaceView implements SpaceViewHandle {
     this.refreshPanels();
     const scheme = g.schemeError === null ? `${g.schemeName} scheme, closed, ${state.samples} control points` : '';
     setText(this.layout.schemeLine, scheme);
+    setText(this.layout.errorNote, errorNoteText(g.interpolatory));
     this.refreshAccuracy();
     // Written as it moves only a few times a second during a drag (point-table.ts), then at its end.
     this.pointTable.update(g.control, this.draggingPoint);

@@ -2,7 +2,7 @@
 // factory it uses by default (the wasm core's drawing scheme).
 
 import type { RefineService } from '../core/refine-client';
-import { drawingSchemeOf, schemeOf } from '../core/schemes';
+import { drawingSchemeOf, drawnOldPoints, schemeOf } from '../core/schemes';
 import type { SchemeFactory } from './geometry';
 import type { SpaceViewState } from './state';
 
@@ -36,5 +36,7 @@ export const wasmSchemeFactory: SchemeFactory = (points, arity, mask = null) => 
     name: mask ? `your mask (a = ${mask.arity})` : schemeOf(points, arity).name(),
     refine: (coords, levels) => scheme.refine(coords, 3, levels, true),
     dispose: () => undefined,
+    // Closed, as the 3D curves are: any level tells whether the scheme keeps its points.
+    interpolatory: drawnOldPoints(mask, 1, true) !== null,
   };
 };
