@@ -86,6 +86,27 @@ export function fig3Overlay(
   return c ? { construction: c, k: fig3.vertex, n: shape.length, closed: s.closed } : null;
 }
 
+/**
+ * Why the construction asked for is not drawn, or null (drawn, or not asked for): the same
+ * conditions as {@link fig3Overlay}, said, so that a ticked box never draws nothing in silence.
+ */
+export function fig3Problem(
+  s: { readonly points: number; readonly arity: number; readonly closed: boolean; readonly source?: string },
+  shapes: readonly Shape[],
+  fig3: { readonly shape: number; readonly vertex: number } | null,
+): string | null {
+  if (!fig3 || fig3Overlay(s, shapes, fig3)) return null;
+  const why = 'The construction is not drawn:';
+  if (s.source === 'mask') {
+    return (
+      `${why} the views draw your mask, and the construction is the ternary 3-point scheme’s rule; untick ` +
+      '“Draw the mask of the editor in every view” to see it.'
+    );
+  }
+  if (s.points !== 3 || s.arity !== 3) return `${why} it is the ternary 3-point scheme’s (N = 3, a = 3).`;
+  return `${why} polygon ${fig3.shape + 1} has no vertex k = ${fig3.vertex} with a neighbour on each side.`;
+}
+
 /** The points the construction draws (for fitting the view to it). */
 export function fig3Points(o: Fig3Overlay): Pt[] {
   const c = o.construction;

@@ -9,6 +9,7 @@ import type { AppState } from '../state/state';
 import type { Store } from '../state/store';
 import { h, NoticeSlot, setAttr, setProp } from '../ui/dom';
 import { roundTo, shortenNumbers } from '../ui/format';
+import { pictureRefusal } from './compare-problem';
 import { drawCurvesOn } from './curves-layer';
 import {
   addPoint,
@@ -331,7 +332,8 @@ export class Playground {
     const picture = refinePicture(this.refiner, s, { ...view, width, height });
     this.levelData = picture.levelData;
     drawCurvesOn(this.stage, s, picture, this.dragging);
-    this.editNotice.follow(picture.error ? shortenNumbers(`The core refused: ${picture.error}`) : null);
+    const refusal = pictureRefusal(picture);
+    this.editNotice.follow(refusal === null ? null : shortenNumbers(refusal));
   }
 
   /** The SVG layer: control points, the hovered stencil, the Fig. 3 construction. */

@@ -360,27 +360,26 @@ export interface Picture {
   readonly compare: Level[] | null;
   /** The core's first refusal, if any. */
   readonly error: string | undefined;
+  /** The core's first refusal of the comparison's refinement, if any (nothing of it is drawn then). */
+  readonly compareError?: string | undefined;
 }
 
 export function refinePicture(refiner: Refiner, s: AppState, view: ViewDisplay | null = null): Picture {
   const levels = s.levels;
   const all = refiner.all(s.shapes, s.points, drawnArity(s), levels, s.closed, 'main', view, drawnMask(s));
-  const error = all.map((x) => x.error).find((x) => x !== null) ?? undefined;
-  let compare: Level[] | null = null;
+  const error = firstError(all);
   const fits = comparisonProblem(s) === null;
-  if (s.compare.kind === 'scheme' && fits) {
-    const c = s.compare;
-    compare = refiner
-      .all(s.shapes, c.points, c.arity, levels, s.closed, 'compare', view)
-      .map((x) => x.levels[levels])
-      .filter((x): x is Level => !!x && x.coords.length > 0);
-  }
+  const c = s.compare;
   const m = s.userMask;
-  if (s.compare.kind === 'mask' && m && fits) {
-    compare = refiner
-      .all(s.shapes, s.points, m.arity, levels, s.closed, 'compare', view, { ...m, value: s.paramValue })
-      .map((x) => x.levels[levels])
-      .filter((x): x is Level => !!x && x.coords.length > 0);
-  }
-  return { levelData: all.map((x) => x.levels), compare, error };
+  const other =
+    c.kind === 'scheme' && fits
+      ? refiner.all(s.shapes, c.points, c.arity, levels, s.closed, 'compare', view)
+      : c.kind === 'mask' && m && fits
+        ? refiner.all(s.shapes, s.points, m.arity, levels, s.closed, 'compare', view, { ...m, value: s.paramValue })
+        : null;
+  const compare = other?.map((x) => x.levels[levels]).filter((x): x is Level => !!x && x.coords.length > 0) ?? null;
+  return { levelData: all.map((x) => x.levels), compare, error, compareError: other ? firstError(other) : undefined };
 }
+
+const firstError = (all: readonly { readonly error: string | null }[]): string | undefined =>
+  all.map((x) => x.error).find((x) => x !== null) ?? undefined;

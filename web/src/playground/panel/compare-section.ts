@@ -1,16 +1,16 @@
 // Compare: overlay d3's Catmull-Rom, a second scheme of the family or the typed mask on the refined curve.
 
 import { COMPARE_STYLE } from '../../draw/styles';
-import { comparisonProblem } from '../../state/budget';
 import { type AppState, type Compare, MAX_ARITY, MIN_ARITY } from '../../state/state';
 import { h, NoticeSlot, setProp } from '../../ui/dom';
+import { compareProblem } from '../compare-problem';
 import type { PlaneActions } from '../plane-actions';
 import { pointsSelect, type Section, section, swatch } from './parts';
 
 export class CompareSection implements Section {
   readonly el: HTMLElement;
   readonly notice: NoticeSlot;
-  /** Why the chosen comparison is not drawn now (see comparisonProblem), apart from a refused choice. */
+  /** Why the chosen comparison is not drawn now (see compareProblem), apart from a refused choice. */
   private readonly left: NoticeSlot;
   private readonly kind = h('select', { 'data-testid': 'compare-kind', 'aria-label': 'Compare with' });
   private readonly points = pointsSelect('compare-points', 'Points N of the second scheme');
@@ -66,6 +66,6 @@ export class CompareSection implements Section {
       if (document.activeElement !== this.arity) this.arity.value = String(s.compare.arity);
     }
     setProp(this.kind, 'disabled', s.lock.includes('compare'));
-    this.left.set(s.view === '2d' ? comparisonProblem(s) : null);
+    this.left.set(s.view === '2d' ? compareProblem(s) : null);
   }
 }

@@ -1,5 +1,6 @@
 // The Fig. 3 construction: which polygon and coarse vertex to show it at, and its formula.
 
+import { fig3Problem } from '../../draw/fig3';
 import type { AppState } from '../../state/state';
 import { h, NoticeSlot, setText } from '../../ui/dom';
 import type { PlaneActions } from '../plane-actions';
@@ -13,6 +14,8 @@ const OTHER_SCHEME = 'The construction is the ternary 3-point scheme’s (N = 3,
 export class Fig3Section implements Section {
   readonly el: HTMLElement;
   readonly notice: NoticeSlot;
+  /** Why the ticked construction is not drawn (fig3Problem), apart from a refused choice. */
+  private readonly left: NoticeSlot;
   private readonly on = h('input', { type: 'checkbox', 'data-testid': 'fig3-toggle' });
   private readonly shape: HTMLInputElement;
   private readonly vertex: HTMLInputElement;
@@ -34,6 +37,7 @@ export class Fig3Section implements Section {
     );
     this.el = section('Fig. 3 construction', row, this.note);
     this.notice = new NoticeSlot(this.el);
+    this.left = new NoticeSlot(this.el, 'info');
     this.on.addEventListener('change', () => this.onChange());
     this.shape.addEventListener('input', () => this.on.checked && this.onChange());
     this.vertex.addEventListener('input', () => this.on.checked && this.onChange());
@@ -53,5 +57,6 @@ export class Fig3Section implements Section {
       if (document.activeElement !== this.vertex) this.vertex.value = String(s.fig3.vertex);
     }
     setText(this.note, s.points === 3 && s.arity === 3 ? FORMULA : OTHER_SCHEME);
+    this.left.set(s.view === '2d' ? fig3Problem(s, s.shapes, s.fig3) : null);
   }
 }
