@@ -4,6 +4,7 @@
 
 import { comparisonProblem } from '../state/budget';
 import type { AppState } from '../state/state';
+import { shortenNumbers } from '../ui/format';
 
 const WHY = 'The comparison is not drawn:';
 
@@ -18,12 +19,13 @@ export function compareProblem(s: AppState): string | null {
 /**
  * The view's notice for the core's refusals of a picture: of its levels, or else of the comparison's
  * (a mask or parameter value whose weights would overflow the coordinates: the levels are drawn,
- * the comparison not). The levels' first: a comparison refused as well is then no news.
+ * the comparison not). The levels' first: a comparison refused as well is then no news. Long
+ * numbers in the core's message (a 400-digit sum) are shortened.
  */
 export function pictureRefusal(p: {
   readonly error: string | undefined;
   readonly compareError?: string;
 }): string | null {
-  if (p.error) return `The core refused: ${p.error}`;
-  return p.compareError === undefined ? null : `${WHY} the core refused your mask. ${p.compareError}`;
+  if (p.error) return shortenNumbers(`The core refused: ${p.error}`);
+  return p.compareError === undefined ? null : shortenNumbers(`${WHY} the core refused your mask. ${p.compareError}`);
 }

@@ -8,7 +8,7 @@ import { toWorld } from '../draw/plane';
 import type { AppState } from '../state/state';
 import type { Store } from '../state/store';
 import { h, NoticeSlot, setAttr, setProp } from '../ui/dom';
-import { roundTo, shortenNumbers } from '../ui/format';
+import { roundTo } from '../ui/format';
 import { pictureRefusal } from './compare-problem';
 import { drawCurvesOn } from './curves-layer';
 import {
@@ -332,8 +332,7 @@ export class Playground {
     const picture = refinePicture(this.refiner, s, { ...view, width, height });
     this.levelData = picture.levelData;
     drawCurvesOn(this.stage, s, picture, this.dragging);
-    const refusal = pictureRefusal(picture);
-    this.editNotice.follow(refusal === null ? null : shortenNumbers(refusal));
+    this.editNotice.follow(pictureRefusal(picture));
   }
 
   /** The SVG layer: control points, the hovered stencil, the Fig. 3 construction. */
