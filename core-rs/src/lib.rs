@@ -28,12 +28,13 @@
 //!
 //! No entry point panics on user input: each returns [`Result`] with a typed [`Error`].
 
-// Lower modules never import higher ones: error <- rational <- lagrange <- scheme <- mask <- symbol
+// Lower modules never import higher ones: error <- rational <- linear <- lagrange <- scheme <- mask <- symbol
 // <- {refine, analysis} <- user <- report <- wasm; error <- screen <- reduce (drawing, apart from the
 // maths).
 mod analysis;
 mod error;
 mod lagrange;
+mod linear;
 mod mask;
 mod rational;
 mod reduce;

@@ -15,6 +15,7 @@
 //! `phi` exactly at the a-adic points: `phi(x) = sum_m lambda^(L)_m phi(a^L x - m)`, so
 //! `phi(i / a^L) = sum_j phi(j) lambda^(L)_{i - j}`.
 
+use crate::linear::unique_solution;
 use crate::mask::Mask;
 use num_rational::BigRational;
 use num_traits::{One, ToPrimitive, Zero};
@@ -59,36 +60,6 @@ pub fn integer_values_f64(mask: &Mask) -> Option<(i64, Vec<f64>)> {
     let (first, v) = integer_values(mask)?;
     let v: Option<Vec<f64>> = v.iter().map(|x| x.to_f64().filter(|f| f.is_finite())).collect();
     Some((first, v?))
-}
-
-/// The solution of the `rows.len() x n` system `rows` (each row `n` coefficients, then the right
-/// side) by exact Gauss-Jordan elimination, or `None` unless there is exactly one.
-fn unique_solution(mut rows: Vec<Vec<BigRational>>, n: usize) -> Option<Vec<BigRational>> {
-    let mut rank = 0;
-    for col in 0..n {
-        let pivot = (rank..rows.len()).find(|&r| !rows[r][col].is_zero())?;
-        rows.swap(rank, pivot);
-        let inverse = rows[rank][col].recip();
-        for x in rows[rank].iter_mut() {
-            *x *= &inverse;
-        }
-        let pivot_row = rows[rank].clone();
-        for (r, row) in rows.iter_mut().enumerate() {
-            if r != rank && !row[col].is_zero() {
-                let factor = row[col].clone();
-                for (x, p) in row.iter_mut().zip(&pivot_row).skip(col) {
-                    *x -= &factor * p;
-                }
-            }
-        }
-        rank += 1;
-    }
-    // Every column had a pivot (else `find` gave up: a free unknown, many solutions); the rows
-    // left over must read 0 = 0, or there is none.
-    if rows[rank..].iter().any(|row| !row[n].is_zero()) {
-        return None;
-    }
-    Some(rows[..n].iter().map(|row| row[n].clone()).collect())
 }
 
 #[cfg(test)]

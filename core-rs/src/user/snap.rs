@@ -25,6 +25,7 @@
 //! Beyond the tolerance nothing is changed (and a wrong sum is refused as for any mask).
 
 use crate::error::{Error, Result};
+use crate::linear::unique_solution;
 use crate::symbol::divide_by_b;
 use num_bigint::BigInt;
 use num_rational::BigRational;
@@ -213,7 +214,7 @@ fn least_change(conditions: &[Condition], p: &[BigRational], free: &[bool]) -> O
     let independent = independent_rows(&mut rows)?;
     // delta_F = A^T y with (A A^T) y = r.
     let m = independent.len();
-    let mut gram: Vec<Vec<BigRational>> = (0..m)
+    let gram: Vec<Vec<BigRational>> = (0..m)
         .map(|i| {
             let mut line: Vec<BigRational> = (0..m)
                 .map(|j| {
@@ -230,7 +231,8 @@ fn least_change(conditions: &[Condition], p: &[BigRational], free: &[bool]) -> O
             line
         })
         .collect();
-    let y = solve(&mut gram)?;
+    let unknowns = gram.len();
+    let y = unique_solution(gram, unknowns)?;
     let mut delta = vec![BigRational::zero(); p.len()];
     for (k, &u) in columns.iter().enumerate() {
         delta[u] = independent
@@ -271,29 +273,6 @@ fn independent_rows(rows: &mut [(Vec<BigRational>, BigRational)]) -> Option<Vec<
         return None;
     }
     Some(rows[..pivot_row].to_vec())
-}
-
-/// Solves the square system in `augmented` (`m` rows of `m + 1`) by Gauss-Jordan elimination.
-fn solve(augmented: &mut [Vec<BigRational>]) -> Option<Vec<BigRational>> {
-    let m = augmented.len();
-    for col in 0..m {
-        let pivot = (col..m).find(|&r| !augmented[r][col].is_zero())?;
-        augmented.swap(col, pivot);
-        let p = augmented[col][col].clone();
-        for x in augmented[col].iter_mut() {
-            *x /= &p;
-        }
-        let pivot_line = augmented[col].clone();
-        for (r, line) in augmented.iter_mut().enumerate() {
-            if r != col && !line[col].is_zero() {
-                let f = line[col].clone();
-                for (x, y) in line.iter_mut().zip(&pivot_line) {
-                    *x -= &f * y;
-                }
-            }
-        }
-    }
-    Some(augmented.iter().map(|line| line[m].clone()).collect())
 }
 
 #[cfg(test)]
