@@ -64,13 +64,17 @@ export interface Fact {
   readonly title?: string;
 }
 
-/** Four significant decimals for a bound: enough to tell schemes apart, honest about rounding. */
+/**
+ * Four decimals for a bound: enough to tell schemes apart, honest about rounding. An integer is
+ * written alone ("2"); any other bound keeps its four decimals ("0.7910", as the CLI and the
+ * README's tables print it, not "0.791" beside "0.7909").
+ */
 export function bound(x: number, direction: 'down' | 'up'): string {
   if (!Number.isFinite(x)) return String(x);
   const f = 1e4;
   // Round outwards so the printed interval still contains the true value.
   const r = direction === 'down' ? Math.floor(x * f + 1e-9) / f : Math.ceil(x * f - 1e-9) / f;
-  return r.toFixed(4).replace(/\.?0+$/, '') || '0';
+  return Number.isInteger(r) ? String(r === 0 ? 0 : r) : r.toFixed(4);
 }
 
 /** A floating-point estimate (the Sobolev exponent) to 4 decimals, rounded to nearest as the CLI does. */

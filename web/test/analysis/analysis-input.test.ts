@@ -146,7 +146,9 @@ const BINARY_4: Analysis = {
 describe('the analysis as facts', () => {
   it('rounds bounds outwards so the printed interval holds the true value', () => {
     expect(bound(1.9999999998547295, 'down')).toBe('1.9999');
-    expect(bound(0.7909380448788326, 'up')).toBe('0.791');
+    expect(bound(0.7909380448788326, 'up')).toBe('0.7910');
+    expect(bound(2.83, 'down')).toBe('2.8300');
+    expect(bound(-0.00001, 'up')).toBe('0');
     expect(bound(2, 'up')).toBe('2');
     expect(bound(1.5764, 'down')).toBe('1.5764');
     // Sobolev values are estimates, not bounds: to nearest, like `asub table`.
