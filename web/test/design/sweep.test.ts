@@ -22,6 +22,7 @@ import {
   type SweepPoint,
   sweepProblem,
 } from '../../src/design/sweep/sweep-run';
+import { refusedNote } from '../../src/design/sweep/sweep-section';
 
 describe('exact parameter values', () => {
   it('reads integers, fractions, decimals and e-notation exactly', () => {
@@ -160,6 +161,25 @@ describe('the bisection of a class boundary', () => {
       const m = bisectionPoint(q(lo), q(hi));
       expect(compare(q(lo), m) < 0 && compare(m, q(hi)) < 0).toBe(true);
     }
+  });
+});
+
+describe('the finished sweep', () => {
+  it('says why values have no analysis, and nothing when every value has one', () => {
+    const point = (value: string, error: string | null): SweepPoint => ({
+      value,
+      x: 0,
+      holderLower: null,
+      holderUpper: null,
+      sobolev: null,
+      continuity: -1,
+      label: '',
+      error,
+    });
+    expect(refusedNote([point('0', null), point('1', null)])).toBe('');
+    const why = 'the weights overflow';
+    expect(refusedNote([point('0', why), point('1', why)])).toBe(` No analysis at every value: at 0, ${why}`);
+    expect(refusedNote([point('0', null), point('1', why)])).toBe(` No analysis at 1 of 2 values: at 1, ${why}`);
   });
 });
 

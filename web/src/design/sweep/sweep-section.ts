@@ -27,6 +27,17 @@ const boundaryText = (b: SweepBoundary): string =>
   `(${b.lowX.toFixed(5)}…${b.highX.toFixed(5)})` +
   (b.withinTolerance ? '' : ` (not narrowed to 1e-4: ${MAX_BISECTION_STEPS} values analysed)`);
 
+/**
+ * What the status line adds when values had no analysis: with every value refused the plot is
+ * empty, and the reason (the core's message for the first) is what the reader needs.
+ */
+export function refusedNote(points: readonly SweepPoint[]): string {
+  const refused = points.filter((p) => p.error !== null);
+  if (refused.length === 0) return '';
+  const all = refused.length === points.length ? 'every value' : `${refused.length} of ${points.length} values`;
+  return ` No analysis at ${all}: at ${refused[0].value}, ${refused[0].error}`;
+}
+
 export class SweepSection {
   readonly el: HTMLElement;
   private readonly countIn = h('input', {
@@ -155,7 +166,10 @@ export class SweepSection {
           this.el.dataset.totalMs = ms.toFixed(1);
           const secs = (x: number): string => (x / 1000).toFixed(2);
           const b = this.boundaries.length;
-          this.finish(`${count} values in ${secs(valuesMs)} s; ${b} class boundaries located, ${secs(ms)} s in all.`);
+          this.finish(
+            `${count} values in ${secs(valuesMs)} s; ${b} class boundaries located, ${secs(ms)} s in all.` +
+              refusedNote(this.points),
+          );
         },
         onError: (message) => this.stop(`Stopped: ${message}.`),
       },
