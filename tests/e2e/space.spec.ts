@@ -343,6 +343,15 @@ test.describe('3D view: space curves', () => {
     await expect.poll(() => param(page, 'L')).toBe('1,2,3');
   });
 
+  test('every level a link may show has its box, so that it can be taken off again', async ({ page }) => {
+    await open(page, 'curve=viviani&L=1,2,7');
+    await expect(page.getByTestId('space-view').locator('canvas')).toHaveCount(4);
+    await expect(page.getByTestId('space-level-7')).toBeChecked();
+    await page.getByTestId('space-level-7').uncheck();
+    await expect(page.getByTestId('space-view').locator('canvas')).toHaveCount(3);
+    await expect.poll(() => param(page, 'L')).toBe('1,2');
+  });
+
   test('touch: one finger turns, two fingers pinch to zoom', async ({ page }) => {
     const errors = watchErrors(page);
     await open(page, 'curve=viviani');

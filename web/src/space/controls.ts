@@ -22,8 +22,11 @@ export interface Controls {
   update(state: SpaceViewState): void;
 }
 
-/** Levels offered as panels; the figures use 1, 2 and 4. */
-const LEVEL_CHOICES = Array.from({ length: MAX_LEVEL - 1 }, (_, i) => i + 1);
+/**
+ * Levels offered as panels, every one a link may show (the figures use 1, 2 and 4): a level a
+ * link shows without a box for it could not be taken off again.
+ */
+const LEVEL_CHOICES = Array.from({ length: MAX_LEVEL }, (_, i) => i + 1);
 
 function labelled(text: string, control: HTMLElement): HTMLLabelElement {
   const label = document.createElement('label');
