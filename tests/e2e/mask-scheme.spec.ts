@@ -218,6 +218,20 @@ test('a new mask in the editor is an edit: undo brings back the one it replaced'
   expect(errors).toEqual([]);
 });
 
+test('Clear empties the editor as it empties the link, and undo brings both back', async ({ page }) => {
+  const errors = watch(page);
+  await page.goto(`./?view=2d&lv=3&closed=1&${SQUARE}&${CHAIKIN}&src=mask`);
+  const coefficients = page.getByTestId('mask-coefficients');
+  await expect(coefficients).toHaveValue('1/4, 3/4, 3/4, 1/4');
+  await page.getByTestId('mask-clear').click();
+  await expect.poll(() => param(page, 'um')).toBeNull();
+  await expect(coefficients).toHaveValue('');
+  await page.getByTestId('undo').click();
+  await expect.poll(() => param(page, 'um')).toBe('1/4,3/4,3/4,1/4');
+  await expect(coefficients).toHaveValue('1/4, 3/4, 3/4, 1/4');
+  expect(errors).toEqual([]);
+});
+
 async function runSweep(page: Page, count: number): Promise<void> {
   const sweep = page.getByTestId('sweep');
   await expect(sweep).toBeVisible();

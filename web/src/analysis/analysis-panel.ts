@@ -287,9 +287,13 @@ export class AnalysisPanel {
   private updateMask(s: AppState): void {
     const m = s.userMask;
     if (m === this.shownMask && s.paramValue === this.shownValue) return;
+    const had = this.shownMask !== null;
     this.shownMask = m;
     this.shownValue = s.paramValue;
     if (m === null) {
+      // Cleared (or undone to no mask): the fields go too, so that they show what the link holds
+      // (a reload would otherwise bring back an editor other than the one left on screen).
+      if (had) this.coeffsIn.value = this.firstIn.value = '';
       this.wantedMask = '';
       this.result.hidden = true;
       this.result.replaceChildren();
