@@ -27,16 +27,15 @@ pub const MAX_INTEGER_VALUES: usize = 48;
 /// `phi(j)` at the integers of the support, exactly, as `(j_0, [phi(j_0), phi(j_0 + 1), ...])`
 /// with the zeros at both ends left out (`(0, [1])` for an interpolatory mask). `None` when the
 /// support holds more than [`MAX_INTEGER_VALUES`] integers, or when eigenvalue 1 of `T` has no
-/// eigenvector with `sum_j phi(j) = 1` or more than one (a mask without the sum rule, or one
-/// whose cascade does not converge to a continuous `phi`).
+/// eigenvector with `sum_j phi(j) = 1` or more than one (a mask without the sum rule, for
+/// instance). Exact, and so slow for wide supports of big rationals (45 integers of a binary
+/// mask of 47 coefficients: 1.8 s); the samples use [`integer_values_f64`].
 pub fn integer_values(mask: &Mask) -> Option<(i64, Vec<BigRational>)> {
     if mask.is_interpolatory() {
         return Some((0, vec![BigRational::one()]));
     }
     let a = i64::from(mask.arity());
-    let lo = mask.first().div_euclid(a - 1) + i64::from(mask.first().rem_euclid(a - 1) != 0);
-    let hi = mask.last().div_euclid(a - 1);
-    let n = usize::try_from(hi - lo + 1).ok().filter(|&n| (1..=MAX_INTEGER_VALUES).contains(&n))?;
+    let (lo, n) = integer_range(mask)?;
     // Rows 0..n: (T - I) v = 0; row n: sum v = 1. Columns 0..n: v; column n: the right side.
     let mut rows: Vec<Vec<BigRational>> = (0..n)
         .map(|j| {
@@ -54,12 +53,74 @@ pub fn integer_values(mask: &Mask) -> Option<(i64, Vec<BigRational>)> {
     Some((lo + first as i64, v[first..=last].to_vec()))
 }
 
-/// [`integer_values`] as doubles, or `None` where it is `None` or a value does not round to a
-/// finite double.
+/// `phi` at the integers as doubles, for sampling: [`integer_values`] for an interpolatory mask,
+/// else the same system solved in `f64` with partial pivoting. Exact rationals cost too much
+/// here: a binary mask of 47 coefficients (45 integers) took 1.8 s natively, and a plot asks for
+/// its grid and values several times. `None` where the system has no single solution to
+/// rounding (a pivot or the left-over row's residual under `1e-9` of the largest entry), or
+/// more than [`MAX_INTEGER_VALUES`] integers.
 pub fn integer_values_f64(mask: &Mask) -> Option<(i64, Vec<f64>)> {
-    let (first, v) = integer_values(mask)?;
-    let v: Option<Vec<f64>> = v.iter().map(|x| x.to_f64().filter(|f| f.is_finite())).collect();
-    Some((first, v?))
+    if mask.is_interpolatory() {
+        return Some((0, vec![1.0]));
+    }
+    let (lo, n) = integer_range(mask)?;
+    let a = i64::from(mask.arity());
+    let p = |k: i64| mask.coefficient(k).to_f64().filter(|x| x.is_finite());
+    let mut rows = Vec::with_capacity(n + 1);
+    for j in 0..n {
+        let mut row = (0..n).map(|i| p(a * (lo + j as i64) - (lo + i as i64))).collect::<Option<Vec<f64>>>()?;
+        row[j] -= 1.0;
+        row.push(0.0);
+        rows.push(row);
+    }
+    rows.push(vec![1.0; n + 1]);
+    let v = solve_f64(rows, n)?;
+    // Where the exact values are 0 (at the support's ends) the solve leaves rounding residue.
+    let largest = v.iter().fold(0.0f64, |m, x| m.max(x.abs()));
+    let nonzero = |x: &f64| x.abs() > 1e-13 * largest;
+    let first = v.iter().position(nonzero)?;
+    let last = v.iter().rposition(nonzero)?;
+    Some((lo + first as i64, v[first..=last].to_vec()))
+}
+
+/// The first integer of the support and how many there are, at most [`MAX_INTEGER_VALUES`].
+fn integer_range(mask: &Mask) -> Option<(i64, usize)> {
+    let a = i64::from(mask.arity());
+    let lo = mask.first().div_euclid(a - 1) + i64::from(mask.first().rem_euclid(a - 1) != 0);
+    let hi = mask.last().div_euclid(a - 1);
+    let n = usize::try_from(hi - lo + 1).ok().filter(|&n| (1..=MAX_INTEGER_VALUES).contains(&n))?;
+    Some((lo, n))
+}
+
+/// [`unique_solution`] in `f64`: Gauss-Jordan with partial pivoting; `None` when a pivot or the
+/// left-over rows' right sides are not clear of rounding.
+fn solve_f64(mut rows: Vec<Vec<f64>>, unknowns: usize) -> Option<Vec<f64>> {
+    let scale = rows.iter().flatten().fold(0.0f64, |m, x| m.max(x.abs()));
+    let tolerance = 1e-9 * scale;
+    for col in 0..unknowns {
+        let pivot = (col..rows.len()).max_by(|&r, &s| rows[r][col].abs().total_cmp(&rows[s][col].abs()))?;
+        if rows[pivot][col].abs() <= tolerance {
+            return None;
+        }
+        rows.swap(col, pivot);
+        let inverse = 1.0 / rows[col][col];
+        for x in rows[col].iter_mut() {
+            *x *= inverse;
+        }
+        let pivot_row = rows[col].clone();
+        for (r, row) in rows.iter_mut().enumerate() {
+            if r != col && row[col] != 0.0 {
+                let factor = row[col];
+                for (x, p) in row.iter_mut().zip(&pivot_row).skip(col) {
+                    *x -= factor * p;
+                }
+            }
+        }
+    }
+    if rows[unknowns..].iter().any(|row| row[unknowns].abs() > tolerance) {
+        return None;
+    }
+    Some(rows[..unknowns].iter().map(|row| row[unknowns]).collect())
 }
 
 #[cfg(test)]
@@ -97,5 +158,26 @@ mod tests {
         assert_eq!(integer_values(&no_rule), None);
         let lopsided = mask(2, 0, &[(3, 2), (1, 2)]);
         assert_eq!(integer_values(&lopsided), None, "sum rule fails: p_0 = 3/2, p_1 = 1/2");
+        for m in [&no_rule, &lopsided] {
+            assert_eq!(integer_values_f64(m), None);
+        }
+    }
+
+    #[test]
+    fn doubles_agree_with_the_exact_values() {
+        let chaikin = mask(2, -1, &[(1, 4), (3, 4), (3, 4), (1, 4)]);
+        assert_eq!(integer_values_f64(&chaikin), Some((0, vec![0.5, 0.5])));
+        for (a, degree) in [(2, 3), (2, 9), (3, 4), (5, 3), (2, 20)] {
+            let m = Mask::new(a, -3, crate::b_spline_coefficients(a, degree).unwrap()).unwrap();
+            let (first, exact) = integer_values(&m).unwrap();
+            let (first_f64, v) = integer_values_f64(&m).unwrap();
+            // The doubles leave out values under 1e-13 of the largest (degree 20: 1/20! and so on).
+            let at = |j: i64| usize::try_from(j - first_f64).ok().and_then(|i| v.get(i)).copied().unwrap_or(0.0);
+            for (i, x) in exact.iter().enumerate() {
+                let y = at(first + i as i64);
+                assert!((x.to_f64().unwrap() - y).abs() < 1e-14, "a = {a}, degree {degree}: {x} against {y}");
+            }
+            assert!(first_f64 >= first && v.len() <= exact.len(), "a = {a}, degree {degree}");
+        }
     }
 }

@@ -11,7 +11,8 @@
 //! * For **any other** mask the cascade alone only approximates `phi` (Daubechies and Lagarias
 //!   1991): at level 1 it is the mask itself, which for Chaikin's `1/4, 3/4, 3/4, 1/4` puts
 //!   `1/4` where the quadratic B-spline is `1/8`. The samples are made exact with the values of
-//!   `phi` at the integers ([`integer_values`]): `phi(i / a^L) = sum_j phi(j) lambda^(L)_{i-j}`.
+//!   `phi` at the integers (the system of [`integer_values`], solved in `f64`):
+//!   `phi(i / a^L) = sum_j phi(j) lambda^(L)_{i-j}`.
 //!   Where those are not found (a support of more than [`MAX_INTEGER_VALUES`] integers, or no
 //!   single solution) the samples are the cascade's, and [`ScalingFunction::exact`] is `false`.
 //!
@@ -41,7 +42,7 @@ pub struct ScalingFunction {
     /// `phi` at `(first_index + j) / a^L`, `j = 0, 1, ...`.
     pub values: Vec<f64>,
     /// Whether `values` are `phi` at those points (up to `f64` rounding): always for an
-    /// interpolatory mask, and for the others whose [`integer_values`] were found; otherwise
+    /// interpolatory mask, and for the others whose values at the integers were found; otherwise
     /// they are the cascade's approximation `lambda^(L)`.
     pub exact: bool,
 }
@@ -79,7 +80,7 @@ fn cascade_count(mask: &Mask, levels: u32) -> Option<u128> {
 }
 
 /// `phi` at the integers as doubles, `(j_0, values)`, and whether they are `phi`'s: the delta
-/// at 0 where [`integer_values`] gives none, which leaves the cascade as it is.
+/// at 0 where none are found (see [`integer_values`]), which leaves the cascade as it is.
 fn integers(mask: &Mask) -> (i64, Vec<f64>, bool) {
     match integer_values_f64(mask) {
         Some((first, values)) => (first, values, true),

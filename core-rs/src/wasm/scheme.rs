@@ -170,7 +170,7 @@ impl Scheme {
     /// Whether `scalingFunction` gives `phi` at its points: always (the family is interpolatory).
     #[wasm_bindgen(js_name = scalingExact)]
     pub fn scaling_exact(&self) -> bool {
-        crate::integer_values(self.mask()).is_some()
+        crate::scaling_grid(self.mask(), 0).is_ok_and(|grid| grid.exact)
     }
 }
 

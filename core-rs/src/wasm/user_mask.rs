@@ -108,11 +108,11 @@ impl UserMask {
     }
 
     /// Whether `scalingFunction` gives `phi` at its points (up to rounding): true for an
-    /// interpolatory mask and for another whose values at the integers were found
-    /// ([`crate::integer_values`]); false when they are the cascade's approximation.
+    /// interpolatory mask and for another whose values at the integers were found (see
+    /// [`crate::scaling_function`]); false when they are the cascade's approximation.
     #[wasm_bindgen(js_name = scalingExact)]
     pub fn scaling_exact(&self) -> bool {
-        crate::integer_values(&self.evaluated.mask).is_some()
+        crate::scaling_grid(&self.evaluated.mask, 0).is_ok_and(|grid| grid.exact)
     }
 }
 
