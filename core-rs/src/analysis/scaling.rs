@@ -68,7 +68,12 @@ impl ScalingFunction {
 /// cascade, plus `j_1 - j_0` for the integers `j_0 ..= j_1` where `phi(j) != 0` (none for an
 /// interpolatory mask; see [`scaling_function`]), or `None` beyond 128 bits.
 pub fn value_count(mask: &Mask, levels: u32) -> Option<u128> {
-    cascade_count(mask, levels)?.checked_add(integers(mask).1.len() as u128 - 1)
+    count_with(mask, levels, &integers(mask).1)
+}
+
+/// [`value_count`] with `phi` at the integers already found (they are solved for once a call).
+fn count_with(mask: &Mask, levels: u32, at_integers: &[f64]) -> Option<u128> {
+    cascade_count(mask, levels)?.checked_add(at_integers.len() as u128 - 1)
 }
 
 /// The cascade's number of values, `(k_max - k_min)(a^L - 1)/(a - 1) + 1`.
@@ -105,11 +110,11 @@ pub struct ScalingGrid {
 /// than [`DEFAULT_VALUE_BUDGET`] values.
 pub fn scaling_grid(mask: &Mask, levels: u32) -> Result<ScalingGrid> {
     let budget = DEFAULT_VALUE_BUDGET;
-    let requested = value_count(mask, levels);
+    let (j0, at_integers, exact) = integers(mask);
+    let requested = count_with(mask, levels, &at_integers);
     let count = requested.filter(|&c| c <= u128::from(budget)).ok_or(Error::OverBudget { requested, budget })?;
     let a = f64::from(mask.arity());
     let scale = a.powi(levels as i32);
-    let (j0, _, exact) = integers(mask);
     let first = mask.first() as f64 * (scale - 1.0) / (a - 1.0) + j0 as f64;
     Ok(ScalingGrid { first, scale, count: count as u64, exact })
 }
@@ -122,7 +127,8 @@ pub fn scaling_function(mask: &Mask, levels: u32) -> Result<ScalingFunction> {
 /// `phi` at `i / a^L` by `L` levels of the cascade, convolved with `phi` at the integers (see
 /// the module's documentation); refuses, before allocating, more than `budget` values.
 pub fn scaling_function_with_budget(mask: &Mask, levels: u32, budget: u64) -> Result<ScalingFunction> {
-    let count = value_count(mask, levels);
+    let (j0, at_integers, exact) = integers(mask);
+    let count = count_with(mask, levels, &at_integers);
     match count {
         Some(c) if c <= u128::from(budget) => {}
         requested => return Err(Error::OverBudget { requested, budget }),
@@ -143,7 +149,6 @@ pub fn scaling_function_with_budget(mask: &Mask, levels: u32, budget: u64) -> Re
         first = a as i64 * first + mask.first();
         values = next;
     }
-    let (j0, at_integers, exact) = integers(mask);
     if at_integers.len() > 1 || at_integers[0] != 1.0 {
         let mut sampled = vec![0.0; values.len() + at_integers.len() - 1];
         for (m, &lambda) in values.iter().enumerate() {
