@@ -1,7 +1,7 @@
 // A typed mask as the scheme of every view (src=mask): the 2D playground, the 3D curves and the
 // scaling view from a URL; the parameter's slider and typed value; the smoothness sweep with its
 // class regions and the published ranges; hostile masks and values in the URL and the editor.
-import { expect, type Page, test } from '@playwright/test';
+import { expect, type Locator, type Page, test } from '@playwright/test';
 import { watchErrors } from './classroom.helpers';
 
 const SQUARE = 'p=0,0;3,0;3,3;0,3';
@@ -202,11 +202,17 @@ test('a link whose mask the core refuses draws the family, says why once, and ke
   expect(errors).toEqual([]);
 });
 
-test('a new mask in the editor is an edit: undo brings back the one it replaced', async ({ page }) => {
-  const errors = watch(page);
+/** A square drawn with Chaikin's mask; the editor's coefficient field, holding that mask. */
+async function openChaikin(page: Page): Promise<Locator> {
   await page.goto(`./?view=2d&lv=3&closed=1&${SQUARE}&${CHAIKIN}&src=mask`);
   const coefficients = page.getByTestId('mask-coefficients');
   await expect(coefficients).toHaveValue('1/4, 3/4, 3/4, 1/4');
+  return coefficients;
+}
+
+test('a new mask in the editor is an edit: undo brings back the one it replaced', async ({ page }) => {
+  const errors = watch(page);
+  const coefficients = await openChaikin(page);
   await coefficients.fill('1/8, 1/2, 3/4, 1/2, 1/8');
   await page.getByTestId('mask-analyse').click();
   await expect.poll(() => param(page, 'um')).toBe('1/8,1/2,3/4,1/2,1/8');
@@ -220,9 +226,7 @@ test('a new mask in the editor is an edit: undo brings back the one it replaced'
 
 test('Clear empties the editor as it empties the link, and undo brings both back', async ({ page }) => {
   const errors = watch(page);
-  await page.goto(`./?view=2d&lv=3&closed=1&${SQUARE}&${CHAIKIN}&src=mask`);
-  const coefficients = page.getByTestId('mask-coefficients');
-  await expect(coefficients).toHaveValue('1/4, 3/4, 3/4, 1/4');
+  const coefficients = await openChaikin(page);
   await page.getByTestId('mask-clear').click();
   await expect.poll(() => param(page, 'um')).toBeNull();
   await expect(coefficients).toHaveValue('');
