@@ -211,6 +211,7 @@ function drawingArgs(owner: string, make: NonNullable<Arg['make']>): Arg[] {
     ...args(`${owner}.refine`, REFINE, make, method('refine'), () => [square(), 2, 2, true]),
     ...args(`${owner}.refine (open)`, REFINE, make, method('refine'), () => [square(), 2, 2, false]),
     ...args(`${owner}.refineInWorkspace`, REFINE, make, method('refineInWorkspace'), () => [square(), 2, 2, true]),
+    ...args(`${owner}.checkRefine`, REFINE, make, method('checkRefine'), () => [square(), 2, 2, true]),
     ...args(`${owner}.stencilIndices`, STENCIL, make, method('stencilIndices'), () => [8, 1, true]),
     ...args(`${owner}.stencilWeights`, STENCIL, make, method('stencilWeights'), () => [8, 1, true]),
     ...args(`${owner}.stencilWeights (open)`, STENCIL, make, method('stencilWeights'), () => [8, 1, false]),

@@ -170,6 +170,7 @@ const coords = () => new Float64Array([0, 0, 1, 0, 1, 1, 0, 1]);
 const SCHEME_METHODS = [
   'analyze',
   'arity',
+  'checkRefine',
   'coefficientCount',
   'coefficients',
   'firstIndex',
@@ -219,6 +220,7 @@ const USER_MASK_METHODS = [
   'analyze',
   'arity',
   'boundaryBetween',
+  'checkRefine',
   'coefficients',
   'firstIndex',
   'outputCount',
@@ -297,9 +299,9 @@ describe('every wasm export under hostile arguments', () => {
     expect(failures).toEqual([]);
   });
 
-  it('Scheme.refine and refineInWorkspace: buffers of every wrong size and type, with every dim', () => {
+  it('Scheme.refine, refineInWorkspace and checkRefine: buffers of every wrong size and type, with every dim', () => {
     const failures: Failure[] = [];
-    for (const method of ['refine', 'refineInWorkspace']) {
+    for (const method of ['refine', 'refineInWorkspace', 'checkRefine']) {
       const pairs = BUFFERS.flatMap((b) => [1, 2, 3, 4, 5, 0, -1, NaN, 2.5, 2 ** 32 + 2].map((d) => [b, d, 1, true]));
       failures.push(
         ...sweep('Scheme', scheme, method, [coords(), 2, 2, true], [BUFFERS, NUMBERS, NUMBERS, FLAGS], pairs),
@@ -554,7 +556,7 @@ describe('every wasm export under hostile arguments', () => {
         ...sweep('UserMask', make, 'setCompositeLevels', [true], [FLAGS]),
         ...sweep('UserMask', make, 'setValue', ['1/8'], [VALUES]),
       );
-      for (const method of ['refine', 'refineInWorkspace']) {
+      for (const method of ['refine', 'refineInWorkspace', 'checkRefine']) {
         for (const closed of [true, false]) {
           const lists = [BUFFERS, NUMBERS, NUMBERS, FLAGS];
           failures.push(...sweep('UserMask', make, method, [coords(), 2, 2, closed], lists));

@@ -43,6 +43,17 @@ describe('UserMask', () => {
     family.free();
   });
 
+  it('checkRefine refuses what refine refuses, without refining, and counts what it would make', () => {
+    const square = new Float64Array([0, 0, 1, 0, 1, 1, 0, 1]);
+    const tame = new wasm.UserMask(2, TENSION, undefined, '1/16');
+    expect(tame.checkRefine(square, 2, 3, true)).toBe(32);
+    tame.free();
+    const wild = new wasm.UserMask(2, TENSION, undefined, '1e308');
+    expect(() => wild.refine(square, 2, 3, true)).toThrow(/out of range/);
+    expect(() => wild.checkRefine(square, 2, 3, true)).toThrow(/out of range/);
+    wild.free();
+  });
+
   it('refines like the native CLI, closed and open, bit for bit', () => {
     const dim = 2;
     const coords = new Float64Array(7 * dim).map((_, i) => Math.sin(1.7 * i) * 10 + i * 0.01);

@@ -45,6 +45,20 @@ macro_rules! drawing_calls {
                 self.drawing().output_count(&n, &levels, &closed)
             }
 
+            /// Throws what `refine(coords, dim, levels, closed)` would refuse (the budget, memory,
+            /// coordinates that are not finite or could overflow: [`crate::Refiner::check`]),
+            /// without refining; else the number of points it would make.
+            #[wasm_bindgen(js_name = checkRefine)]
+            pub fn check_refine(
+                &self,
+                #[wasm_bindgen(unchecked_param_type = "Float64Array")] coords: JsValue,
+                #[wasm_bindgen(unchecked_param_type = "number")] dim: JsValue,
+                #[wasm_bindgen(unchecked_param_type = "number")] levels: JsValue,
+                #[wasm_bindgen(unchecked_param_type = "boolean")] closed: JsValue,
+            ) -> Result<f64, JsError> {
+                self.drawing().check(&coords, &dim, &levels, &closed)
+            }
+
             /// Refines `levels` times. `coords` holds points of `dim` coordinates one after another.
             /// The result is a new `Float64Array`: one copy out of wasm memory.
             pub fn refine(
@@ -159,6 +173,19 @@ impl Drawing {
     pub(super) fn output_count(&self, n: &JsValue, levels: &JsValue, closed: &JsValue) -> Result<f64, JsError> {
         let (n, levels, closed) = (usize_arg(n, "n")?, u32_arg(levels, "levels")?, boolean(closed, "closed")?);
         self.refiner.checked_output_count(n, levels, topology(closed)).map(|c| c as f64).map_err(js_err)
+    }
+
+    /// `checkRefine(coords, dim, levels, closed)`: the number of points `refine` would make.
+    pub(super) fn check(
+        &self,
+        coords: &JsValue,
+        dim: &JsValue,
+        levels: &JsValue,
+        closed: &JsValue,
+    ) -> Result<f64, JsError> {
+        let coords = float64_array(coords, "coords", MAX_INPUT_VALUES)?;
+        let (dim, levels, closed) = (usize_arg(dim, "dim")?, u32_arg(levels, "levels")?, boolean(closed, "closed")?);
+        self.refiner.check(&coords, dim, levels, topology(closed)).map(|(_, count)| count as f64).map_err(js_err)
     }
 
     /// The refined points of `refine(coords, dim, levels, closed)` and `refineInWorkspace`, in

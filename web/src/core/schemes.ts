@@ -167,8 +167,8 @@ export interface RefineProbe {
  * mask at `value`, or null. Before it refines, the core refuses coordinates that could overflow: the
  * largest |x| times each level's growth, the mask's largest absolute row sum (a tension of 1e308 makes
  * it infinite). That depends only on the count and the largest coordinate, so a polygon of `count`
- * numbers of which one is `largest` (one coordinate a point: half the work of the 2D picture) gets the
- * same answer as the picture; one probe of each count, at its largest.
+ * numbers of which one is `largest` gets the same answer as the picture; one probe of each count, at
+ * its largest, checked by the core without refining it (a slider's every step asks).
  */
 export function maskRefineErrorAt(
   m: MaskSpec,
@@ -185,7 +185,7 @@ export function maskRefineErrorAt(
       if (x === 0 || levels === 0) continue;
       const coords = new Float64Array(count);
       coords[0] = x;
-      mask.refineInWorkspace(coords, 1, levels, closed);
+      mask.checkRefine(coords, 1, levels, closed);
     }
     return null;
   } catch (e) {
