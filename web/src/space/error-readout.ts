@@ -26,6 +26,9 @@ export function onCurve(d: number, size = 1): boolean {
 }
 
 export function formatDistance(d: number, size = 1): string {
+  // A mask of huge weights takes the points so far out that their squared distances overflow.
+  if (Number.isNaN(d)) return 'not a number';
+  if (d === Infinity) return 'too large to measure';
   return onCurve(d, size) ? '0 (on the curve)' : d.toExponential(2);
 }
 
@@ -99,7 +102,33 @@ export function renderErrorTable(
   }
 }
 
-/** Log-scale plot of both columns against the level; on-curve distances (see onCurve) are left out. */
+/** Whether a distance has a place on the plot's log scale: finite, positive, not on the curve (see onCurve). */
+function plotted(d: number, size: number): boolean {
+  return Number.isFinite(d) && d > 0 && !onCurve(d, size);
+}
+
+/** Most decades with a grid line of their own: distances of a huge mask span hundreds of them. */
+const MAX_GRID_LINES = 8;
+
+/**
+ * The plot's range in decades, `10^lo .. 10^hi` around the (finite, positive) `values`, and the
+ * decades that get a grid line: every one, or every second, third.. so that at most
+ * `MAX_GRID_LINES + 1` are drawn.
+ */
+export function decades(values: readonly number[]): { lo: number; hi: number; lines: number[] } {
+  let lo = Math.floor(Math.log10(Math.min(...values)));
+  let hi = Math.ceil(Math.log10(Math.max(...values)));
+  if (hi === lo) {
+    lo -= 1;
+    hi += 1;
+  }
+  const step = Math.ceil((hi - lo) / MAX_GRID_LINES);
+  const lines: number[] = [];
+  for (let e = lo; e <= hi; e += step) lines.push(e);
+  return { lo, hi, lines };
+}
+
+/** Log-scale plot of both columns against the level; distances that are not `plotted` are left out. */
 export function renderErrorPlot(
   host: SVGSVGElement,
   rows: readonly AccuracyRow[],
@@ -110,21 +139,16 @@ export function renderErrorPlot(
   host.setAttribute('width', String(width));
   host.setAttribute('height', String(height));
   const margin = { left: 44, right: 10, top: 10, bottom: 28 };
-  const values = rows.flatMap((r) => [r.vertexError, r.polygonError]).filter((d) => !onCurve(d, size));
+  const values = rows.flatMap((r) => [r.vertexError, r.polygonError]).filter((d) => plotted(d, size));
   if (rows.length === 0 || values.length === 0) return;
-  let lo = Math.floor(Math.log10(Math.min(...values)));
-  let hi = Math.ceil(Math.log10(Math.max(...values)));
-  if (hi === lo) {
-    lo -= 1;
-    hi += 1;
-  }
+  const { lo, hi, lines } = decades(values);
   const maxLevel = Math.max(1, ...rows.map((r) => r.level));
   const x = (level: number): number => margin.left + (level / maxLevel) * (width - margin.left - margin.right);
   const y = (d: number): number =>
     margin.top + ((hi - Math.log10(d)) / (hi - lo)) * (height - margin.top - margin.bottom);
 
   const axes = svg('g', { class: 'error-axes', fill: '#556', 'font-size': 10 });
-  for (let e = lo; e <= hi; e++) {
+  for (const e of lines) {
     const yy = y(10 ** e);
     axes.append(
       svg('line', { x1: margin.left, x2: width - margin.right, y1: yy, y2: yy, stroke: '#dde', 'stroke-width': 1 }),
@@ -148,7 +172,7 @@ export function renderErrorPlot(
     { key: 'vertexError', color: '#2a5bd7', dash: '', name: 'vertices' },
   ];
   for (const { key, color, dash, name } of series) {
-    const shown = rows.filter((r) => !onCurve(r[key], size));
+    const shown = rows.filter((r) => plotted(r[key], size));
     const g = svg('g', { class: `error-series-${name}` });
     if (shown.length > 1) {
       const d = shown.map((r, i) => `${i === 0 ? 'M' : 'L'}${x(r.level).toFixed(1)},${y(r[key]).toFixed(1)}`).join('');

@@ -1,6 +1,6 @@
 // The accuracy readout's wording (the DOM tables are checked in tests/e2e/space.spec.ts).
 import { describe, expect, it } from 'vitest';
-import { formatDistance, ON_CURVE_FRACTION, onCurve, unmeasuredNote } from '../../src/space/error-readout';
+import { decades, formatDistance, ON_CURVE_FRACTION, onCurve, unmeasuredNote } from '../../src/space/error-readout';
 import { ACCURACY_POINTS } from '../../src/space/state';
 import { formatCount } from '../../src/ui/format';
 
@@ -41,5 +41,22 @@ describe('shown levels beyond the readout are said, with its limit', () => {
 
   it('says nothing when every shown level is measured', () => {
     expect(unmeasuredNote([])).toBeNull();
+  });
+});
+
+describe('distances of a mask whose points leave the doubles', () => {
+  it('read as what they are, not as Infinity or NaN', () => {
+    expect(formatDistance(Infinity)).toBe('too large to measure');
+    expect(formatDistance(Number.NaN)).toBe('not a number');
+  });
+  it('span hundreds of decades with a few grid lines (one per decade froze the tab at Infinity)', () => {
+    const wide = decades([3e-2, 4e275]);
+    expect([wide.lo, wide.hi]).toEqual([-2, 276]);
+    expect(wide.lines.length).toBeLessThanOrEqual(9);
+    expect(wide.lines[0]).toBe(-2);
+    expect(wide.lines.every((e) => e >= wide.lo && e <= wide.hi)).toBe(true);
+    // A narrow range keeps a line per decade, and a single power of ten is widened to a decade each side.
+    expect(decades([2e-3, 5e-1]).lines).toEqual([-3, -2, -1, 0]);
+    expect(decades([1e-3])).toEqual({ lo: -4, hi: -2, lines: [-4, -3, -2] });
   });
 });
