@@ -170,6 +170,36 @@ test('a value at which the core would not refine the picture is refused: picture
   expect(errors).toEqual([]);
 });
 
+test('the 3D curve is asked too: a level or a value at which its points would overflow is refused', async ({
+  page,
+}) => {
+  // DLG's tension mask grows the points by about 4w a level: at w = 1e55 the unit-radius curve has
+  // room for 5 levels, not 6; the 2D picture's 4 levels of points within 10 fit either way.
+  const errors = watch(page);
+  await page.goto(`./?view=3d&curve=viviani&n=8&L=1,2,5&${TENSION}&src=mask&pv=1e55`);
+  await expect(refined(page)).toHaveAttribute('data-point-count', String(8 * 2 ** 5));
+  // From level 3 its points (about 1e165) have squared distances past the doubles: said so, and the
+  // log plot keeps a few grid lines (one a decade, to Infinity, froze the tab).
+  await expect(page.getByTestId('error-table')).toContainText('too large to measure');
+  expect(await page.getByTestId('error-plot').locator('line').count()).toBeLessThan(20);
+  await page.getByTestId('space-level-6').click(); // refused: check() would insist it stays ticked
+  const notice = page.getByTestId('notice').filter({ hasText: 'the 3D curve 6 levels' });
+  await expect(notice).toContainText("At w = 1e55 the mask's weights are too large to refine the 3D curve 6 levels");
+  await expect(page.getByTestId('space-level-6')).not.toBeChecked();
+  await expect(refined(page)).toHaveAttribute('data-point-count', String(8 * 2 ** 5));
+  expect(param(page, 'L')).toBe('1,2,5');
+  // A value the 2D picture takes but the curve's 5 levels do not: refused, the value kept.
+  const value = page.getByTestId('param-value');
+  await value.fill('1e70');
+  await value.press('Enter');
+  await expect(page.getByTestId('param-control').getByTestId('notice')).toContainText(
+    "At w = 1e70 the mask's weights are too large to refine the 3D curve 5 levels",
+  );
+  await expect(value).toHaveValue('1e55');
+  await expect(page.getByTestId('notice').filter({ hasText: 'No refinement' })).toHaveCount(0);
+  expect(errors).toEqual([]);
+});
+
 test('a link whose mask the core refuses draws the family, says why once, and keeps the mask', async ({ page }) => {
   const errors = watch(page);
   const cases: [string, string, RegExp][] = [

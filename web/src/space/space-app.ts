@@ -8,7 +8,7 @@
 
 import { drawingKey, schemeError } from '../core/schemes';
 import type { Actions } from '../state/actions';
-import { budgetProblem, levelWithinBudget } from '../state/budget';
+import { budgetProblem, levelWithinBudget, maskOverflowProblem } from '../state/budget';
 import { type AppState, drawnMask, POINT_BUDGET } from '../state/state';
 import type { Store } from '../state/store';
 import type { MountedView } from '../state/view';
@@ -94,6 +94,24 @@ function lockRefusal(s: AppState, v: SpaceViewState): string | null {
   return null;
 }
 
+/**
+ * Why the drawn mask could not refine the 3D curve as `v` would have it (more levels, points moved
+ * far out, a larger radius: its points would overflow), or null. Asked before the change is taken,
+ * as a tension value is, so that the view keeps its picture and says why; a state the core already
+ * refused (a link's) does not hold every other change back.
+ */
+function overflowRefusal(s: AppState, v: SpaceViewState): string | null {
+  if (s.source !== 'mask' || s.userMask === null) return null;
+  const same =
+    sameNumbers(v.levels, s.levels3d) &&
+    sameNumbers(v.controlPoints, s.controlPoints3d) &&
+    v.samples === s.samples &&
+    v.r === s.r;
+  if (same) return null;
+  const why = maskOverflowProblem(withSpaceState(s, v), s.userMask, s.paramValue);
+  return why !== null && maskOverflowProblem(s, s.userMask, s.paramValue) === null ? why : null;
+}
+
 /** The undo coalescing key of a change: a drag or a run of edits of one kind is one step. */
 function changeKey(s: AppState, v: SpaceViewState): string {
   if (!sameNumbers(v.controlPoints, s.controlPoints3d)) return 'space-points';
@@ -133,7 +151,7 @@ export function mountSpaceApp(el: HTMLElement, store: Store, actions: Actions): 
 
   const onChange = (v: SpaceViewState): void => {
     const s = store.get();
-    const locked = lockRefusal(s, v);
+    const locked = lockRefusal(s, v) ?? overflowRefusal(s, v);
     if (locked) {
       refuse(locked);
       return;

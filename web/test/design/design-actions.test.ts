@@ -85,6 +85,30 @@ describe('the parameter value', () => {
     expect(store.get().paramValue).toBe('1/8');
   });
 
+  it('in the 3D view, refuses a value at which the 3D curve would overflow, though the 2D picture fits', () => {
+    // DLG's tension mask: each level can grow the points by about 4w, so w = 1e60 overflows
+    // after 6 levels of the unit-radius curve but not after the 2D picture's 3 levels of its square.
+    const tension = { arity: 2, coefficients: ['-w', '0', '1/2+w', '1', '1/2+w', '0', '-w'], first: -3 };
+    const drawn = { userMask: tension, paramValue: '1/16', source: 'mask', view: '3d' } as const;
+    const { store, actions } = setup({ ...drawn, levels3d: [1, 2, 7] });
+    const before = store.get();
+    const why = setParamValue(actions, '1e60');
+    expect(why).toContain("At w = 1e60 the mask's weights are too large to refine the 3D curve 7 levels");
+    expect(why).toContain('It stays 1/16.');
+    expect(store.get()).toBe(before);
+    // Edited control points count with their own largest coordinate: near 1e-200 the curve has room.
+    const tiny = Array.from({ length: 24 }, (_, i) => (i % 5) * 1e-200);
+    const small = setup({ ...drawn, levels3d: [7], controlPoints3d: tiny });
+    expect(setParamValue(small.actions, '1e60')).toBeNull();
+    // With the 3D curve at the levels the 2D picture has, the value is taken.
+    const low = setup({ ...drawn, levels3d: [1, 2] });
+    expect(setParamValue(low.actions, '1e60')).toBeNull();
+    expect(low.store.get().paramValue).toBe('1e60');
+    // In the 2D view the curve nobody looks at holds nothing back (the 3D view says why, if opened).
+    const plane = setup({ ...drawn, view: '2d', levels3d: [1, 2, 7] });
+    expect(setParamValue(plane.actions, '1e60')).toBeNull();
+  });
+
   it('takes a value the drawn picture cannot refine while the family is drawn (only the editor uses it)', () => {
     const tension = { arity: 2, coefficients: ['-w', '0', '1/2+w', '1', '1/2+w', '0', '-w'], first: -3 };
     const { store, actions } = setup({ userMask: tension, paramValue: '1/16' });
