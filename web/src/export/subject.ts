@@ -3,6 +3,7 @@
 // never names the family while it holds a drawn mask's points.
 
 import { layoutCsv, layoutLatex, maskLayout, userMaskCaption } from '../scaling';
+import { maskName } from '../state/mask-name';
 import { type AppState, drawnMask, type MaskAtValue, maskParameter } from '../state/state';
 import { exportFileName, maskExportFileName, maskTableFileName } from './names';
 import type { MaskFields, PointsMeta } from './points';
@@ -20,12 +21,11 @@ function parameterName(m: MaskAtValue): string | null {
   return p.ok ? p.value : null;
 }
 
-/** "your mask (a = 2)", "your mask (a = 2, w = 1/16)": the JSON's `scheme`, and a title's words. */
-export function maskName(m: MaskAtValue): string {
-  const name = parameterName(m);
-  const value = name !== null && m.value !== null ? `, ${name} = ${m.value}` : '';
-  return `your mask (a = ${m.arity}${value})`;
-}
+/**
+ * "your mask (a = 2)", "your mask (a = 2, w = 1/16)": the JSON's `scheme`, and a title's words (the
+ * name every view gives the drawn mask).
+ */
+export { maskName } from '../state/mask-name';
 
 /** The scheme in a sentence: "the ternary 3-point scheme", but "your mask (a = 2)" as it is. */
 export function schemePhrase(name: string, isMask: boolean): string {

@@ -7,6 +7,7 @@ import { initSync } from '../../../core-rs/pkg/asub.js';
 import { parse } from '../../src/app/url-state';
 import { drawingSchemeOf, drawnOldPoints, schemeOf } from '../../src/core/schemes';
 import { type MaskSource, scene2dFromState } from '../../src/export/from-state';
+import { maskName } from '../../src/export/subject';
 import { buildSvg } from '../../src/export/svg';
 
 beforeAll(() => {
@@ -18,7 +19,7 @@ const maskOf: MaskSource = (m) => {
   const scheme = drawingSchemeOf(0, 0, m);
   return {
     refine: (c, dim, levels, closed) => scheme.refine(c, dim, levels, closed),
-    name: () => `your mask (a = ${m.arity})`,
+    name: () => maskName(m),
     oldPoints: (level, closed) => drawnOldPoints(m, level, closed),
   };
 };
