@@ -7,6 +7,7 @@ import { maskCurve } from '../core/scaling-curves';
 import { maskErrorAt } from '../core/schemes';
 import { MASK_COLOR, scalingPlotSvg } from '../draw/scaling-plot';
 import type { Actions } from '../state/actions';
+import { maskName, maskTitle } from '../state/mask-name';
 import { type AppState, drawnMask, type UserMaskSpec } from '../state/state';
 import type { Store } from '../state/store';
 import { h, NoticeSlot } from '../ui/dom';
@@ -20,13 +21,6 @@ import { maskParameter } from '../state/state';
 
 /** Levels of the small plot in the editor (at most: it is 300 px wide). */
 const EDITOR_PLOT_LEVELS = 6;
-
-/** The heading of the drawn mask: its arity and the parameter's value. */
-function maskTitle(arity: number, coefficients: readonly string[], value: string | null): string {
-  const name = maskParameter(coefficients);
-  const at = name.ok && name.value !== null ? `, ${name.value} = ${value ?? '?'}` : '';
-  return `Your mask (a = ${arity}${at})`;
-}
 
 function factsList(a: Analysis): HTMLElement {
   const dl = h('dl', { class: 'facts analysis-facts' });
@@ -196,9 +190,7 @@ export class AnalysisPanel {
     if (key === this.wantedScheme) return;
     this.wantedScheme = key;
     this.scheme.dataset.source = mask ? 'mask' : 'family';
-    this.schemeTitle.textContent = mask
-      ? maskTitle(mask.arity, mask.coefficients, mask.value)
-      : `N = ${s.points}, a = ${s.arity}`;
+    this.schemeTitle.textContent = mask ? maskTitle(mask) : `N = ${s.points}, a = ${s.arity}`;
     this.scheme.dataset.points = String(s.points);
     this.scheme.dataset.arity = String(s.arity);
     const cached = analysisClient.peek(job);
@@ -339,8 +331,9 @@ export class AnalysisPanel {
       this.result.dataset.state = 'ready';
       this.result.dataset.class = a.class ?? '';
       const plot = this.maskPlot(m, s.paramValue, s.levels);
+      const indices = `p${subscript(a.first)} … p${subscript(a.last)}`;
       this.result.replaceChildren(
-        h('h3', { text: `Your mask (a = ${a.arity}, p${subscript(a.first)} … p${subscript(a.last)})` }),
+        h('h3', { text: `${maskTitle({ ...m, value: s.paramValue })}: ${indices}` }),
         ...shown.body,
         plot,
       );
@@ -348,16 +341,9 @@ export class AnalysisPanel {
   }
 
   private maskPlot(m: UserMaskSpec, value: string | null, levels: number): Element {
+    const name = maskName({ ...m, value });
     try {
-      const c = maskCurve(
-        m.arity,
-        m.coefficients,
-        m.first,
-        Math.min(levels, EDITOR_PLOT_LEVELS),
-        0,
-        'your mask',
-        value,
-      );
+      const c = maskCurve(m.arity, m.coefficients, m.first, Math.min(levels, EDITOR_PLOT_LEVELS), 0, name, value);
       const svg = scalingPlotSvg([{ ...c, color: MASK_COLOR }], {
         width: 300,
         height: 140,
@@ -366,7 +352,7 @@ export class AnalysisPanel {
         compact: true,
       });
       svg.setAttribute('data-testid', 'mask-plot');
-      svg.setAttribute('aria-label', `The scaling function of your mask, support [${c.support.join(', ')}]`);
+      svg.setAttribute('aria-label', `The scaling function of ${name}, support [${c.support.join(', ')}]`);
       return svg;
     } catch (e) {
       return h('p', { class: 'notice error', text: `No plot: ${e instanceof Error ? e.message : String(e)}` });

@@ -3,7 +3,8 @@
 
 import { type LibraryScheme, schemeLibrary } from '../core/library';
 import type { Actions } from '../state/actions';
-import type { AppState, UserMaskSpec } from '../state/state';
+import { maskName } from '../state/mask-name';
+import { type AppState, drawnMask, type UserMaskSpec } from '../state/state';
 import type { Store } from '../state/store';
 import { h, NoticeSlot, setProp, setText } from '../ui/dom';
 import { setSource } from './design-actions';
@@ -86,11 +87,11 @@ export class DesignPanel {
     }
     this.draw.checked = s.source === 'mask' && s.userMask !== null;
     setProp(this.draw, 'disabled', s.userMask === null);
-    const value = s.paramValue !== null ? `, value ${s.paramValue}` : '';
+    const mask = drawnMask(s);
     setText(
       this.drawn,
-      this.draw.checked
-        ? `Every view draws your mask (a = ${s.userMask?.arity}${value}).`
+      mask
+        ? `Every view draws ${maskName(mask)}.`
         : `Every view draws the ${s.points}-point scheme with a = ${s.arity}.`,
     );
     this.parameter.update(s);

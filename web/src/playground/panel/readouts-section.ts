@@ -2,7 +2,8 @@
 // when a typed mask is drawn, that mask; its analysis is in the analysis panel).
 
 import type { SchemeInfo } from '../../core/schemes';
-import { type AppState, drawnArity, drawnMask } from '../../state/state';
+import { maskName } from '../../state/mask-name';
+import { type AppState, drawnArity, drawnMask, type MaskAtValue } from '../../state/state';
 import { h } from '../../ui/dom';
 import { formatCount, minusSign } from '../../ui/format';
 import { countsPerLevel } from '../refiner';
@@ -22,13 +23,12 @@ function facts(info: SchemeInfo): HTMLElement {
 }
 
 /** The drawn mask in place of the family's facts (its analysis is in the analysis panel). */
-function maskFacts(arity: number, value: string | null): HTMLElement {
-  const at = value === null ? '' : `, parameter ${value}`;
+function maskFacts(mask: MaskAtValue): HTMLElement {
   return h(
     'dl',
     { class: 'facts' },
     h('dt', { text: 'Scheme' }),
-    h('dd', { 'data-testid': 'readout-name', text: `your mask (a = ${arity}${at})` }),
+    h('dd', { 'data-testid': 'readout-name', text: maskName(mask) }),
   );
 }
 
@@ -81,7 +81,7 @@ export class ReadoutsSection implements Section {
     if (key === this.key) return;
     this.key = key;
     this.readouts.replaceChildren();
-    if (mask) this.readouts.append(maskFacts(mask.arity, mask.value));
+    if (mask) this.readouts.append(maskFacts(mask));
     else if (info) this.readouts.append(facts(info));
     this.readouts.append(countsTable(s, counts));
     if (info && !mask) this.readouts.append(maskDetails(info));

@@ -1,6 +1,7 @@
 // The scheme: points N, arity a (shared by every view) and the 2D levels, with the scheme's name.
 
 import type { SchemeInfo } from '../../core/schemes';
+import { maskName } from '../../state/mask-name';
 import { type AppState, drawnMask, MAX_ARITY, MAX_LEVELS, MIN_ARITY } from '../../state/state';
 import { h, NoticeSlot, setProp, setText } from '../../ui/dom';
 import type { PlaneActions } from '../plane-actions';
@@ -91,6 +92,6 @@ export class SchemeSection implements Section {
     const mask = drawnMask(s);
     const family = info ? `The ${info.name} scheme` : '';
     const name = info?.name ?? 'family';
-    setText(this.schemeName, mask ? `Every view draws your mask (a = ${mask.arity}), not the ${name} scheme.` : family);
+    setText(this.schemeName, mask ? `Every view draws ${maskName(mask)}, not the ${name} scheme.` : family);
   }
 }
