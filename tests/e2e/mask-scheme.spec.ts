@@ -77,11 +77,11 @@ test("the scaling plot names the drawn mask as the scheme panel does, not the fa
   await page.goto(`./?view=scaling&pts=5&a=3&${TENSION}&src=mask&pv=1/16`);
   const plot = page.getByTestId('scaling-plot');
   await expect(plot).toHaveAttribute('data-source', 'mask');
-  await expect(plot).toHaveAttribute('aria-label', 'Scaling function of your mask (a = 2, value 1/16)');
-  await expect(plot.locator('path.curve')).toHaveAttribute('data-label', 'your mask (a = 2, value 1/16)');
+  await expect(plot).toHaveAttribute('aria-label', 'Scaling function of your mask (a = 2, w = 1/16)');
+  await expect(plot.locator('path.curve')).toHaveAttribute('data-label', 'your mask (a = 2, w = 1/16)');
   // φ with the mask's arity before it and no N after it: the family's 5 is not the mask's.
   await expect(plot.locator('.panel-0 .axis-label')).toHaveText('2φ');
-  await expect(plot.locator('.legend text')).toHaveText(/^your mask \(a = 2, value 1\/16\), support \[/);
+  await expect(plot.locator('.legend text')).toHaveText(/^your mask \(a = 2, w = 1\/16\), support \[/);
   expect(errors).toEqual([]);
 });
 

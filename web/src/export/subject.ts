@@ -104,7 +104,7 @@ export function maskTableFile(m: MaskAtValue, drawn: DrawnMask, ext: 'tex' | 'cs
   const notes = maskNotes(m, drawn);
   const text =
     ext === 'tex'
-      ? commented(notes, '%') + layoutLatex(table, userMaskCaption(m.arity))
+      ? commented(notes, '%') + layoutLatex(table, userMaskCaption(m))
       : commented(notes, '#') + layoutCsv(table);
   return { name: maskTableFileName(m, ext), text };
 }

@@ -1,5 +1,6 @@
 // Tables I/II and the factored symbol as LaTeX and CSV text, for the copy buttons.
 
+import { maskTitle, type NamedMask } from '../state/mask-name';
 import { latexFraction, offsetText } from '../ui/fraction';
 import type { MaskLayout } from './mask-layout';
 
@@ -7,8 +8,11 @@ import type { MaskLayout } from './mask-layout';
 export const rowLatex = (arity: number, l: number): string => `\\lambda^{(n+1)}_{${offsetText(`${arity}k`, l)}}`;
 export const columnLatex = (j: number): string => `\\lambda^{(n)}_{${offsetText('k', j)}}`;
 
-/** The caption of a typed mask's table, on the page and in its exported file alike. */
-export const userMaskCaption = (arity: number): string => `Your mask (a = ${arity})`;
+/**
+ * The caption of a typed mask's table, on the page and in its exported file alike: the mask's one
+ * name (its parameter's value too: the table holds the weights at that value).
+ */
+export const userMaskCaption = (m: NamedMask): string => maskTitle(m);
 
 /** A plain-LaTeX tabular (no packages) in the layout of Tables I and II. */
 export function layoutLatex(t: MaskLayout, caption: string): string {

@@ -9,6 +9,7 @@ import { maskCurve, type ScalingCurve, schemeCurve } from '../core/scaling-curve
 import { curveArities } from '../core/scaling-data';
 import { maskErrorAt } from '../core/schemes';
 import { CURVE_COLORS, MASK_COLOR, type PlotCurve, scalingPlotSvg } from '../draw/scaling-plot';
+import { maskName } from '../state/mask-name';
 import { type AppState, drawnMask, MAX_LEVELS, type ScalingTab, schemeProblem } from '../state/state';
 import type { MountedView, ViewContext } from '../state/view';
 import { h, NoticeSlot } from '../ui/dom';
@@ -206,7 +207,7 @@ class ScalingView implements MountedView {
     if (dropped.length)
       notes.push(`Not drawn: a = ${dropped.join(', ')} (the ${s.points}-point scheme needs an odd arity).`);
     const m = s.userMask;
-    const name = m ? maskLabel(m.arity, s.paramValue) : '';
+    const name = m ? maskName({ ...m, value: s.paramValue }) : '';
     if (m && maskErrorAt(m, s.paramValue) === null) {
       if (await stale()) return;
       try {
@@ -296,9 +297,8 @@ class ScalingView implements MountedView {
     if (m && maskErrorAt(m, s.paramValue) === null) {
       const um = trimmedUserMask(m, s.paramValue);
       const ur = shownRows(maskRows(um));
-      pane.append(
-        h('section', {}, maskTableBlock(maskLayout(um, ur.rows), userMaskCaption(m.arity), 'user-mask-table')),
-      );
+      const caption = userMaskCaption({ ...m, value: s.paramValue });
+      pane.append(h('section', {}, maskTableBlock(maskLayout(um, ur.rows), caption, 'user-mask-table')));
     }
   }
 
@@ -324,14 +324,6 @@ function symbolCopy(arity: number, points: number, shift: number, sCoeffs: reado
     ),
     out,
   );
-}
-
-/**
- * The typed mask's name in the plot, as the scheme panel words it ("Every view draws your mask
- * (a = 2, value 1/16)"): the family's N says nothing about it.
- */
-function maskLabel(arity: number, value: string | null): string {
-  return `your mask (a = ${arity}${value !== null ? `, value ${value}` : ''})`;
 }
 
 /**

@@ -114,7 +114,7 @@ describe('mask tables of a drawn mask', () => {
       '% your mask (a = 2, w = 1/16): arity 2, first index -3, coefficients -1/16, 0, 9/16, 1, 9/16, 0, -1/16',
     );
     expect(lines[1]).toBe('% as typed: first index centred, coefficients -w, 0, 1/2+w, 1, 1/2+w, 0, -w, w = 1/16');
-    expect(lines[2]).toMatch(/^% Your mask \(a = 2\): row ak\+l/);
+    expect(lines[2]).toMatch(/^% Your mask \(a = 2, w = 1\/16\): row ak\+l/);
     expect(file.text).toContain('$-\\frac{1}{16}$ & $\\frac{9}{16}$ & $\\frac{9}{16}$ & $-\\frac{1}{16}$ \\\\');
     expect(file.text).not.toContain('\\frac{2}{9}');
   });
