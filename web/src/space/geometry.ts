@@ -2,6 +2,7 @@
 // passed in (the wasm core in the page, the same core loaded by hand in tests), so this stays pure.
 
 import { drawingKey, type MaskAt } from '../core/schemes';
+import { maskName } from '../state/mask-name';
 import {
   type AccuracyReadout,
   type AccuracyRow,
@@ -76,7 +77,7 @@ export function computeGeometry(state: SpaceViewState, makeScheme: SchemeFactory
   const control = controlPointsOf(state);
   const exact = sampleDense(curveSpec(state), EXACT_SAMPLES);
   const refined = new Map<number, Float64Array>([[0, control]]);
-  let schemeName = state.mask ? `your mask (a = ${state.mask.arity})` : `${state.points}-point, a = ${state.arity}`;
+  let schemeName = state.mask ? maskName(state.mask) : `${state.points}-point, a = ${state.arity}`;
   let schemeError: string | null = null;
   let interpolatory = true;
   const count = levelCount(state, control);

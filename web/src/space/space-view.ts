@@ -207,7 +207,8 @@ class SpaceView implements SpaceViewHandle {
     setAttr(host, 'data-samples', String(state.samples));
     this.updateCameraAttributes();
     this.refreshPanels();
-    const scheme = g.schemeError === null ? `${g.schemeName} scheme, closed, ${state.samples} control points` : '';
+    const what = state.mask ? g.schemeName : `${g.schemeName} scheme`; // not "your mask (a = 2) scheme"
+    const scheme = g.schemeError === null ? `${what}, closed, ${state.samples} control points` : '';
     setText(this.layout.schemeLine, scheme);
     setText(this.layout.errorNote, errorNoteText(g.interpolatory));
     this.refreshAccuracy();

@@ -3,6 +3,7 @@
 
 import type { RefineService } from '../core/refine-client';
 import { drawingSchemeOf, drawnOldPoints, schemeOf } from '../core/schemes';
+import { maskName } from '../state/mask-name';
 import type { SchemeFactory } from './geometry';
 import type { SpaceViewState } from './state';
 
@@ -33,7 +34,7 @@ export const wasmSchemeFactory: SchemeFactory = (points, arity, mask = null) => 
   // The core's cache owns the scheme: nothing to free here.
   const scheme = drawingSchemeOf(points, arity, mask);
   return {
-    name: mask ? `your mask (a = ${mask.arity})` : schemeOf(points, arity).name(),
+    name: mask ? maskName(mask) : schemeOf(points, arity).name(),
     refine: (coords, levels) => scheme.refine(coords, 3, levels, true),
     dispose: () => undefined,
     // Closed, as the 3D curves are: any level tells whether the scheme keeps its points.
