@@ -85,6 +85,29 @@ test("the scaling plot names the drawn mask as the scheme panel does, not the fa
   expect(errors).toEqual([]);
 });
 
+test('every view names the drawn mask alike, with its parameter’s value, as it changes', async ({ page }) => {
+  const errors = watch(page);
+  await page.goto(`./?view=2d&lv=3&closed=1&${SQUARE}&${TENSION}&src=mask&pv=1/16`);
+  const names = async (name: string) => {
+    await expect(page.getByTestId('readout-name')).toHaveText(name);
+    await expect(page.getByTestId('scheme-name')).toHaveText(
+      `Every view draws ${name}, not the ternary 3-point scheme.`,
+    );
+    await expect(page.getByTestId('drawn-scheme')).toHaveText(`Every view draws ${name}.`);
+    // The analysis panel heads the current scheme with the same words, capitalised.
+    await expect(page.getByTestId('smoothness').locator('.scheme-title')).toHaveText(`Y${name.slice(1)}`);
+  };
+  await names('your mask (a = 2, w = 1/16)');
+  await page.getByTestId('param-value').fill('0.05');
+  await page.getByTestId('param-value').press('Enter');
+  await expect.poll(() => param(page, 'pv')).toBe('0.05');
+  await names('your mask (a = 2, w = 0.05)');
+  // The 3D view says the value too (it once said "your mask (a = 2)" for any).
+  await page.goto(`./?view=3d&curve=viviani&n=8&${TENSION}&src=mask&pv=1/16`);
+  await expect(page.locator('.space-scheme')).toHaveText('your mask (a = 2, w = 1/16), closed, 8 control points');
+  expect(errors).toEqual([]);
+});
+
 test('the slider and the typed value move the parameter; the curve and the analysis follow', async ({ page }) => {
   const errors = watch(page);
   await page.goto(`./?view=2d&lv=4&closed=1&${SQUARE}&${TENSION}&src=mask&pv=1/16`);
