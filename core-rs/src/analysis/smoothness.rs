@@ -112,12 +112,12 @@ pub struct Smoothness {
 }
 
 impl Smoothness {
-    /// "C^1, not C^2", "C^0", "not proven continuous", ...
+    /// "C^1, not C^2", "C^0", "not proven continuous", "not continuous" (discontinuity proven:
+    /// `not_continuity = 0`, which says all there is; "not proven continuous, not C^0" said it twice).
     pub fn class(&self) -> String {
         let known =
             if self.continuity >= 0 { format!("C^{}", self.continuity) } else { "not proven continuous".into() };
         match self.not_continuity {
-            Some(j) if i64::from(j) == i64::from(self.continuity) + 1 => format!("{known}, not C^{j}"),
             Some(0) => "not continuous".into(),
             Some(j) => format!("{known}, not C^{j}"),
             None => known,
