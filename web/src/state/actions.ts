@@ -3,10 +3,12 @@
 
 import { schemeError } from '../core/schemes';
 import { budgetProblem, type Refusal } from './budget';
+import { maskName } from './mask-name';
 import {
   type AppState,
   type Compare,
   drawnArity,
+  drawnMask,
   type Fig3,
   type Hidden,
   MAX_LEVELS,
@@ -44,11 +46,7 @@ export class Actions {
     if (this.locked('arity') && arity !== this.s.arity) return 'The arity is locked in this link.';
     if (!Number.isInteger(points) || !Number.isInteger(arity)) return 'Points and arity must be whole numbers.';
     const err = schemeError(points, arity);
-    if (err)
-      return (
-        `No such scheme: ${err}. The picture still shows the ${this.s.points}-point scheme with a = ` +
-        `${this.s.arity}.`
-      );
+    if (err) return `No such scheme: ${err}. ${this.keptSchemeNote()}`;
     const budget = budgetProblem(this.s.shapes, arity, this.s.levels, this.s.closed);
     if (budget) return budget;
     if (points === this.s.points && arity === this.s.arity) return null;
@@ -57,6 +55,13 @@ export class Actions {
     const kept = scalingArities.length === this.s.scalingArities.length ? this.s.scalingArities : scalingArities;
     this.store.set({ ...this.s, points, arity, scalingArities: kept }, { key: 'scheme' });
     return null;
+  }
+
+  /** What a refused scheme leaves drawn: the family's scheme, or the mask every view draws instead. */
+  private keptSchemeNote(): string {
+    const kept = `the ${this.s.points}-point scheme with a = ${this.s.arity}`;
+    const mask = drawnMask(this.s);
+    return mask ? `The family stays ${kept}; every view draws ${maskName(mask)}.` : `The picture still shows ${kept}.`;
   }
 
   setLevels(levels: number): Refusal {
