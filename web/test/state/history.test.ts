@@ -92,4 +92,47 @@ describe('store', () => {
     s2.dropCheckpointIfUnchanged();
     expect(s2.canUndo()).toBe(false);
   });
+
+  it('a press that changes nothing keeps the redo steps (a click on a point after an undo)', () => {
+    const store = new Store(DEFAULT_STATE, () => 0);
+    store.set({ ...store.get(), levels: 2 });
+    store.undo();
+    expect(store.canRedo()).toBe(true);
+    store.checkpoint();
+    expect(store.canUndo()).toBe(false); // nothing recorded before the document changes
+    store.set({ ...store.get(), viewBox: [0, 0, 1, 1] }, { record: false });
+    store.dropCheckpointIfUnchanged();
+    expect(store.canRedo()).toBe(true);
+    expect(store.redo()).toBe(true);
+    expect(store.get().levels).toBe(2);
+  });
+
+  it('an undo in the middle of a drag: the rest of the drag is a step of its own', () => {
+    const store = new Store(DEFAULT_STATE, () => 0);
+    store.set({ ...store.get(), levels: 2 });
+    store.checkpoint();
+    store.set({ ...store.get(), closed: false }, { record: false });
+    store.undo(); // back to the state before the drag
+    expect(store.get().closed).toBe(DEFAULT_STATE.closed);
+    store.set({ ...store.get(), fig3: { shape: 0, vertex: 1 } }, { record: false });
+    store.dropCheckpointIfUnchanged();
+    store.undo();
+    expect(store.get().fig3).toBe(DEFAULT_STATE.fig3);
+    expect(store.get().levels).toBe(2);
+    store.undo();
+    expect(store.get().levels).toBe(DEFAULT_STATE.levels);
+  });
+
+  it('tells its listeners what made each change, and what undo and redo would restore', () => {
+    const store = new Store(DEFAULT_STATE, () => 0);
+    const causes: string[] = [];
+    store.subscribe((_s, _prev, cause) => causes.push(cause));
+    expect(store.peek('undo')).toBeNull();
+    store.set({ ...store.get(), levels: 2 });
+    expect(store.peek('undo')?.levels).toBe(DEFAULT_STATE.levels);
+    store.undo();
+    expect(store.peek('redo')?.levels).toBe(2);
+    store.redo();
+    expect(causes).toEqual(['set', 'undo', 'redo']);
+  });
 });
