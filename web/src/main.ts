@@ -4,6 +4,7 @@
 import './analysis/analysis.css';
 import { mountAnalysisPanel } from './analysis';
 import { copyLink } from './app/copy-link';
+import { listenForHistoryKeys } from './app/history-keys';
 import { linkOf as fullLink, plainLink, readLink } from './app/link';
 import { drawableLink } from './app/link-mask';
 import { urlSync } from './app/url-sync';
@@ -61,7 +62,8 @@ function mountViews(
     show: (s) => switcher.show(s.view, s.lock.includes('view')),
     preload: (s) => switcher.preload(s.view),
     preloadAll: () => switcher.preloadAll(),
-    // The undo / redo / Delete shortcuts belong to the 2D playground (it ignores them when hidden).
+    // Delete for the 2D playground's selected point (it ignores it when hidden); undo and redo
+    // are the page's (app/history-keys.ts).
     onKey: (e) => playground?.onGlobalKey(e),
   };
 }
@@ -101,6 +103,29 @@ async function showFirstView(shown: ReturnType<typeof mountViews>, s: AppState, 
   setTimeout(() => shown.preloadAll(), PRELOAD_OTHERS_MS);
 }
 
+/**
+ * The link and what shares it: the URL kept in step with the state, the header's copy and share
+ * buttons, the embedded page's chrome and the badges of the link's locks.
+ */
+function mountSharing(store: Store, app: HTMLElement, link: AppState) {
+  const sync = urlSync(
+    () => store.get(),
+    linkOf,
+    () => copy.refresh(),
+  );
+  const copy = copyLink(() => sync.flush());
+  const share = new SharePanel(
+    () => store.get(),
+    () => sync.flush(),
+    linkOf,
+  );
+  document.getElementById('header-tools')?.append(...copy.elements, share.button);
+  document.body.append(share.el);
+  const updateEmbed = mountEmbedChrome(link, linkOf);
+  showLocks(app, link.lock);
+  return { sync, share, updateEmbed };
+}
+
 async function main(): Promise<void> {
   const app = document.getElementById('app') as HTMLElement;
   if (!(await loadCoreOrExplain(app, loadCore))) return;
@@ -130,21 +155,7 @@ async function main(): Promise<void> {
   side.append(panel.el, exportPanel.el, analysis, design);
   mountAnalysisPanel(analysis, store, actions, { linkMaskExplained: parsed.maskRefused });
 
-  const sync = urlSync(
-    () => store.get(),
-    linkOf,
-    () => copy.refresh(),
-  );
-  const copy = copyLink(() => sync.flush());
-  const share = new SharePanel(
-    () => store.get(),
-    () => sync.flush(),
-    linkOf,
-  );
-  document.getElementById('header-tools')?.append(...copy.elements, share.button);
-  document.body.append(share.el);
-  const updateEmbed = mountEmbedChrome(parsed.state, linkOf);
-  showLocks(app, parsed.state.lock);
+  const { sync, share, updateEmbed } = mountSharing(store, app, parsed.state);
   if (parsed.ignored.length > 0) {
     const title = 'Some parameters of this link were ignored (their defaults are used):';
     dismissibleNotice(notices, title, parsed.ignored);
@@ -174,6 +185,7 @@ async function main(): Promise<void> {
   panel.update(store.get());
   exportPanel.update(store.get());
   document.addEventListener('keydown', (e) => shown.onKey(e));
+  listenForHistoryKeys(document, actions);
 
   // Before the view, as when it was in the main chunk: the view is laid out beside the panel's
   // final size (its code was asked for with the layout, and is here by now unless the network is slow).

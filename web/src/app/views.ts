@@ -1,6 +1,6 @@
 // The views the shell can show, each built on first use inside its own section, from code loaded
 // then (a chunk of its own: a link to one view does not parse the others). The 2D playground makes
-// its own element and is loaded and built by main.ts (it owns the keyboard shortcuts).
+// its own element and is loaded and built by main.ts (it owns the Delete key of its selected point).
 
 import { loadScalingView } from '../scaling';
 import { loadSpaceApp } from '../space';

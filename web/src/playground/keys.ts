@@ -26,13 +26,12 @@ export function pointKeyAction(e: KeyboardEvent, p: Pt | undefined, k: number): 
   return { kind: 'none' };
 }
 
-/** A key anywhere on the page: undo / redo, and Delete for a selected point on the stage. */
-export function globalKeyAction(e: KeyboardEvent, hasSelection: boolean): 'none' | 'undo' | 'redo' | 'delete' {
+/**
+ * A key anywhere on the page: Delete (or Backspace) for a selected point on the stage. Undo and
+ * redo are the page's, in every view (app/history-keys.ts).
+ */
+export function globalKeyAction(e: KeyboardEvent, hasSelection: boolean): 'none' | 'delete' {
   const t = e.target as HTMLElement;
-  const typing = t.tagName === 'TEXTAREA' || (t.tagName === 'INPUT' && (t as HTMLInputElement).type === 'text');
-  const mod = e.ctrlKey || e.metaKey;
-  if (mod && !typing && (e.key === 'z' || e.key === 'Z')) return e.shiftKey ? 'redo' : 'undo';
-  if (mod && !typing && (e.key === 'y' || e.key === 'Y')) return 'redo';
   const onStage = t === document.body || t.closest?.('.stage');
   if ((e.key === 'Delete' || e.key === 'Backspace') && hasSelection && onStage) {
     // A focused point handles its own Delete.

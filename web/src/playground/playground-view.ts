@@ -250,15 +250,11 @@ export class Playground {
     }
   }
 
-  /** Document-wide keys: undo / redo, and Delete for a selected point. */
+  /** Document-wide keys: Delete for a selected point (undo and redo are the page's: app/history-keys.ts). */
   onGlobalKey(e: KeyboardEvent): void {
-    if (!this.active) return;
-    const action = globalKeyAction(e, this.selected !== null);
-    if (action === 'none') return;
+    if (!this.active || globalKeyAction(e, this.selected !== null) === 'none') return;
     e.preventDefault();
-    if (action === 'undo') this.actions.undo();
-    else if (action === 'redo') this.actions.redo();
-    else this.deleteSelected();
+    this.deleteSelected();
   }
 
   /** Finds the refined vertex under the pointer (in the worker's levels: when it answers); whether found. */
