@@ -5,6 +5,7 @@
 
 import { drawnBounds, fitBox } from '../draw/fit';
 import { toWorld } from '../draw/plane';
+import { historyOutlook } from '../state/doc-parts';
 import type { AppState } from '../state/state';
 import type { Store } from '../state/store';
 import { h, NoticeSlot, setAttr, setProp } from '../ui/dom';
@@ -381,7 +382,7 @@ export class Playground {
   }
 
   private updateControls(s: AppState): void {
-    updateToolbar(this.bar, s, this.store, this.pendingNewShape);
+    updateToolbar(this.bar, s, historyOutlook(this.store, '2d'), this.pendingNewShape);
     this.story.update(s);
     this.stage.el.classList.toggle('locked', s.lock.includes('edit'));
     // While the worker makes the new levels, the previous ones stay on screen.

@@ -2,6 +2,7 @@
 
 import type { AppState } from '../state/state';
 import { h, setAttr, setProp, setText } from '../ui/dom';
+import { type UndoButtons, type UndoOutlook, undoButtons } from '../ui/undo-buttons';
 
 export interface ToolbarActions {
   undo(): void;
@@ -15,8 +16,7 @@ export interface ToolbarActions {
 
 export interface Toolbar {
   readonly el: HTMLElement;
-  readonly undo: HTMLButtonElement;
-  readonly redo: HTMLButtonElement;
+  readonly history: UndoButtons;
   readonly closed: HTMLButtonElement;
   readonly newShape: HTMLButtonElement;
 }
@@ -25,8 +25,7 @@ const button = (testid: string, text: string, title?: string): HTMLButtonElement
   h('button', { type: 'button', 'data-testid': testid, title, text });
 
 export function toolbar(on: ToolbarActions): Toolbar {
-  const undo = button('undo', '↶ Undo', 'Undo (Ctrl+Z)');
-  const redo = button('redo', '↷ Redo', 'Redo (Ctrl+Shift+Z)');
+  const history = undoButtons({ undo: 'undo', redo: 'redo' }, on);
   const closed = h('button', {
     type: 'button',
     'data-testid': 'closed-toggle',
@@ -39,28 +38,20 @@ export function toolbar(on: ToolbarActions): Toolbar {
   const clear = button('clear-points', 'Clear all');
   const sep = (): HTMLElement => h('span', { class: 'sep' });
   const el = h('div', { class: 'toolbar', role: 'toolbar', 'aria-label': 'Editing' });
-  el.append(undo, redo, sep(), closed, newShape, del, clear, sep(), fit);
-  undo.addEventListener('click', () => on.undo());
-  redo.addEventListener('click', () => on.redo());
+  el.append(history.undo, history.redo, sep(), closed, newShape, del, clear, sep(), fit);
   closed.addEventListener('click', () => on.toggleClosed());
   newShape.addEventListener('click', () => on.toggleNewShape());
   del.addEventListener('click', () => on.deleteSelected());
   fit.addEventListener('click', () => on.fit());
   clear.addEventListener('click', () => on.clear());
-  return { el, undo, redo, closed, newShape };
+  return { el, history, closed, newShape };
 }
 
 /** Shows the state: undo/redo available, open or closed (and whether locked), a pending polygon. */
-export function updateToolbar(
-  bar: Toolbar,
-  s: AppState,
-  history: { canUndo(): boolean; canRedo(): boolean },
-  pendingNewShape: boolean,
-): void {
-  const { undo, redo, closed, newShape } = bar;
+export function updateToolbar(bar: Toolbar, s: AppState, history: UndoOutlook, pendingNewShape: boolean): void {
+  const { closed, newShape } = bar;
   // Written only where they change: this runs on every frame of a drag.
-  setProp(undo, 'disabled', !history.canUndo());
-  setProp(redo, 'disabled', !history.canRedo());
+  bar.history.show(history);
   setText(closed, s.closed ? 'Closed' : 'Open');
   setAttr(closed, 'aria-pressed', String(s.closed));
   const title = s.closed ? 'Closed polygons: click for open polylines' : 'Open polylines: click for closed polygons';
