@@ -116,7 +116,8 @@ function cameraSelect(emit: (event: ControlEvent) => void): HTMLSelectElement {
   });
 }
 
-export function createControls(emit: (event: ControlEvent) => void): Controls {
+/** The form; `tools` (if any) come first in its top row. */
+export function createControls(emit: (event: ControlEvent) => void, tools?: HTMLElement): Controls {
   const element = document.createElement('form');
   element.className = 'space-controls';
   element.addEventListener('submit', (e) => e.preventDefault());
@@ -151,7 +152,7 @@ export function createControls(emit: (event: ControlEvent) => void): Controls {
   const bLabel = labelled('b', numbers.b);
   const samplesRow = [labelled('Samples n', numbers.samples), sampleButtons, labelled('Phase (°)', numbers.phase)];
   const rows: HTMLElement[][] = [
-    [labelled('Curve', curve)],
+    [...(tools ? [tools] : []), labelled('Curve', curve)],
     [...samplesRow, labelled('r', numbers.r), bLabel],
     [labelled('Scheme points N', numbers.points), labelled('Arity a', numbers.arity)],
     [levels.box],

@@ -9,10 +9,13 @@
 import { drawingKey, schemeError } from '../core/schemes';
 import type { Actions } from '../state/actions';
 import { budgetProblem, levelWithinBudget, maskOverflowProblem } from '../state/budget';
+import { historyOutlook } from '../state/doc-parts';
 import { type AppState, drawnMask, POINT_BUDGET } from '../state/state';
 import type { Store } from '../state/store';
 import type { MountedView } from '../state/view';
+import { h } from '../ui/dom';
 import { formatCount } from '../ui/format';
+import { undoButtons } from '../ui/undo-buttons';
 import { sliceOf, viewStateOf } from './slice';
 import { mountSpaceView, type SpaceViewHandle } from './space-view';
 import type { SpaceViewState } from './state';
@@ -135,8 +138,22 @@ function lowerSharedLevel(store: Store, v: SpaceViewState): { from: number; to: 
   return { from: s.levels, to };
 }
 
+/**
+ * The view's Undo and Redo (the page's one history: an undo here may take back an edit of another
+ * view, and the buttons' titles say so beforehand), kept enabled from the store.
+ */
+function historyTools(store: Store, actions: Actions): HTMLElement {
+  const buttons = undoButtons({ undo: 'space-undo', redo: 'space-redo' }, actions);
+  const show = (): void => buttons.show(historyOutlook(store, '3d'));
+  show();
+  store.subscribe(show);
+  return h('span', { class: 'space-history', role: 'group', 'aria-label': 'History' }, buttons.undo, buttons.redo);
+}
+
 export function mountSpaceApp(el: HTMLElement, store: Store, actions: Actions): MountedView {
   let handle: SpaceViewHandle | null = null;
+  /** True while a control point is dragged: the drag is one undo step (store.checkpoint). */
+  let dragging = false;
   /** The view's state as the view last saw it: a store change equal to it needs no redraw. */
   let seen: SpaceViewState = toSpaceState(store.get());
 
@@ -180,7 +197,8 @@ export function mountSpaceApp(el: HTMLElement, store: Store, actions: Actions): 
       }
       // After a scheme change, the same key folds the rest of the change (a preset's samples and
       // levels) into the scheme's undo step.
-      store.set(withSpaceState(store.get(), v), { key: schemeChanged ? 'scheme' : changeKey(s, v) });
+      const opts = dragging ? { record: false } : { key: schemeChanged ? 'scheme' : changeKey(s, v) };
+      store.set(withSpaceState(store.get(), v), opts);
     } finally {
       applying = false;
     }
@@ -188,7 +206,12 @@ export function mountSpaceApp(el: HTMLElement, store: Store, actions: Actions): 
     if (!sameSpaceState(seen, v)) handle?.update(seen);
   };
 
-  handle = mountSpaceView(el, seen, onChange, { active: false });
+  const onPointDrag = (on: boolean): void => {
+    dragging = on;
+    if (on) store.checkpoint();
+    else store.dropCheckpointIfUnchanged();
+  };
+  handle = mountSpaceView(el, seen, onChange, { active: false, tools: historyTools(store, actions), onPointDrag });
 
   store.subscribe((s) => {
     if (applying) return;

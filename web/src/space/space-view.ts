@@ -76,6 +76,7 @@ class SpaceView implements SpaceViewHandle {
   /** The task right after a frame that draws a panel of the first picture (drawFirst), while it is due. */
   private afterFrame: ReturnType<typeof setTimeout> | null = null;
   private readonly sizes = new PanelSizes();
+  private readonly onPointDrag: ((dragging: boolean) => void) | undefined;
 
   constructor(
     container: HTMLElement,
@@ -88,7 +89,8 @@ class SpaceView implements SpaceViewHandle {
     this.state = first.state;
     this.editProblems = [...(options.notices ?? []), ...first.problems];
     this.active = options.active ?? true;
-    this.controls = createControls((e) => this.apply(controlEdit(this.state, e)));
+    this.onPointDrag = options.onPointDrag;
+    this.controls = createControls((e) => this.apply(controlEdit(this.state, e)), options.tools);
     this.pointTable = createPointTable((index, axis, text) =>
       this.apply(pointEdit(this.state, this.currentGeometry().control, index, axis, text)),
     );
@@ -145,9 +147,12 @@ class SpaceView implements SpaceViewHandle {
   }
 
   private setDragging(on: boolean): void {
-    if (on) this.draggingPoint = true;
-    else if (this.draggingPoint) {
+    if (on) {
+      this.draggingPoint = true;
+      this.onPointDrag?.(true);
+    } else if (this.draggingPoint) {
       this.draggingPoint = false;
+      this.onPointDrag?.(false);
       this.pointTable.update(this.currentGeometry().control);
       // The run waiting out the drag's pause starts now.
       this.accuracy.stop();

@@ -28,6 +28,16 @@ export interface SpaceViewOptions {
   readonly client?: RefineService | null;
   /** Whether the view starts shown (default true). */
   readonly active?: boolean;
+  /**
+   * Put first in the controls' top row: the app's Undo and Redo buttons (the standalone page keeps
+   * no history, and has none).
+   */
+  readonly tools?: HTMLElement;
+  /**
+   * Told when a drag of a control point starts (true) and ends (false): the app makes the whole
+   * drag one undo step, however long it pauses.
+   */
+  readonly onPointDrag?: (dragging: boolean) => void;
 }
 
 export const wasmSchemeFactory: SchemeFactory = (points, arity, mask = null) => {
