@@ -9,11 +9,13 @@ import { maskCurve, type ScalingCurve, schemeCurve } from '../core/scaling-curve
 import { curveArities } from '../core/scaling-data';
 import { maskErrorAt } from '../core/schemes';
 import { CURVE_COLORS, MASK_COLOR, type PlotCurve, scalingPlotSvg } from '../draw/scaling-plot';
+import { historyOutlook } from '../state/doc-parts';
 import { maskName } from '../state/mask-name';
 import { type AppState, drawnMask, MAX_LEVELS, type ScalingTab, schemeProblem } from '../state/state';
 import type { MountedView, ViewContext } from '../state/view';
 import { h, NoticeSlot } from '../ui/dom';
 import { nextTask } from '../ui/tasks';
+import { undoButtons } from '../ui/undo-buttons';
 import { symbolLatex, userMaskCaption } from './mask-export';
 import { familyLayout, familyRows, maskLayout, maskRows } from './mask-layout';
 import { copyButton, maskTableBlock, symbolElement } from './mask-table-view';
@@ -114,8 +116,21 @@ class ScalingView implements MountedView {
       mask: h('div', { class: 'scaling-pane mask-section', 'data-pane': 'mask' }),
       smooth: h('div', { class: 'scaling-pane', 'data-pane': 'smooth' }),
     };
-    el.append(bar, this.panes.plot, this.panes.mask, this.panes.smooth);
+    el.append(bar, this.historyTools(), this.panes.plot, this.panes.mask, this.panes.smooth);
     ctx.store.subscribe((s) => this.update(s));
+  }
+
+  /**
+   * Undo and Redo beside the tabs: the level here, and the scheme, mask and parameter of the side
+   * panel, are edits made while looking at this view. Kept enabled from the store, shown or not.
+   */
+  private historyTools(): HTMLElement {
+    const { store, actions } = this.ctx;
+    const buttons = undoButtons({ undo: 'scaling-undo', redo: 'scaling-redo' }, actions);
+    const show = (): void => buttons.show(historyOutlook(store, 'scaling'));
+    show();
+    store.subscribe(show);
+    return h('span', { class: 'scaling-history', role: 'group', 'aria-label': 'History' }, buttons.undo, buttons.redo);
   }
 
   setActive(active: boolean): void {
