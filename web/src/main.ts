@@ -7,6 +7,7 @@ import { copyLink } from './app/copy-link';
 import { listenForHistoryKeys } from './app/history-keys';
 import { linkOf as fullLink, plainLink, readLink } from './app/link';
 import { drawableLink } from './app/link-mask';
+import { mountUndoNotice } from './app/undo-notice';
 import { urlSync } from './app/url-sync';
 import { type ViewLoader, viewSwitcher } from './app/view-switcher';
 import { mountEmbedChrome, SharePanel, showLocks } from './classroom';
@@ -156,6 +157,7 @@ async function main(): Promise<void> {
   mountAnalysisPanel(analysis, store, actions, { linkMaskExplained: parsed.maskRefused });
 
   const { sync, share, updateEmbed } = mountSharing(store, app, parsed.state);
+  mountUndoNotice(notices, store, actions);
   if (parsed.ignored.length > 0) {
     const title = 'Some parameters of this link were ignored (their defaults are used):';
     dismissibleNotice(notices, title, parsed.ignored);
