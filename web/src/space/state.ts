@@ -215,7 +215,8 @@ export function sanitizeState(
   };
   const c = candidate;
   const curve = checkCurve(c, fallback, pick);
-  const levels = checkLevels(c, fallback, curve.samples, curve.arity, pick, problems);
+  // The budget is the drawn scheme's: a mask's own arity, not the family's it replaces.
+  const levels = checkLevels(c, fallback, curve.samples, c.mask?.arity ?? curve.arity, pick, problems);
   const camera = checkCamera(c, fallback, pick);
   const cpOk =
     c.controlPoints === null ||

@@ -72,4 +72,14 @@ describe('the 3D view state in the URL', () => {
     expect(state.levels).toEqual([1, 2]);
     expect(problems[0]).toMatch(/more than/);
   });
+
+  it("counts a drawn mask's points with the mask's arity, not the family's", () => {
+    // 8 * 10^7 = 80M points with the a = 10 mask, where the family's a = 3 would make 17,496.
+    const hat = { arity: 10, coefficients: ['1'], first: 0, value: null };
+    const candidate = { ...DEFAULT_SPACE_STATE, samples: 8, arity: 3, levels: [1, 2, 7], mask: hat };
+    const { state, problems } = sanitizeState(candidate);
+    expect(state.levels).toEqual([1, 2]);
+    expect(problems[0]).toContain('8 points refined 7 times with a = 10 is more than 10,000,000 points');
+    expect(sanitizeState({ ...candidate, mask: null }).state.levels).toEqual([1, 2, 7]);
+  });
 });
