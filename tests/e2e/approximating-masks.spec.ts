@@ -37,8 +37,12 @@ test('the 3D accuracy note says whether the scheme drawn interpolates', async ({
   await page.goto(`./?view=3d&curve=viviani&n=8&${CHAIKIN}&src=mask`);
   await expect(note).toContainText('The mask drawn does not interpolate');
   await expect(note).not.toContainText('The scheme drawn interpolates');
+  // Chaikin's polygons stay about 0.16 from the exact curve at every level: no "falls" promised.
+  await expect(note).toContainText('falling or not');
+  await expect(note).not.toContainText('falls with the level');
   await page.goto('./?view=3d&curve=viviani&n=8');
   await expect(note).toContainText('The scheme drawn interpolates');
+  await expect(note).toContainText('falls with the level as the chords straighten');
   expect(errors).toEqual([]);
 });
 

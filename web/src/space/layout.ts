@@ -26,14 +26,14 @@ const el = <K extends keyof HTMLElementTagNameMap>(tag: K, cls: string, text?: s
 const HELP =
   'Drag to turn the view; drag a control point to move it in the view plane; wheel or pinch to zoom. ' +
   'With a panel focused: arrow keys turn, + and − zoom, 0 resets.';
-const POLYGON_NOTE =
-  'Polygon: the farthest point of the drawn polygon (vertices and edge midpoints); it falls with the level as the ' +
-  'chords straighten onto the limit curve.';
+const POLYGON = 'Polygon: the farthest point of the drawn polygon (vertices and edge midpoints)';
 
 /**
  * The note under the accuracy table. Only an interpolatory scheme keeps its vertices from level to
  * level, so only for one is the vertex distance sure to settle at the limit curve's gap; an
- * approximating mask (Chaikin, a B-spline) moves every vertex, the control points included.
+ * approximating mask (Chaikin, a B-spline) moves every vertex, the control points included, and
+ * its polygons need not come closer to the exact curve (Chaikin's, from 8 samples of Viviani's
+ * curve, stay 0.16 from it at every level): only an interpolating one's distance surely falls.
  */
 export function errorNoteText(interpolatory: boolean): string {
   const vertices = interpolatory
@@ -42,7 +42,11 @@ export function errorNoteText(interpolatory: boolean): string {
     : 'The mask drawn does not interpolate: each level moves every vertex, the control points on the curve ' +
       'included, so this tends to the gap between the limit curve and the exact one as the vertices close in on ' +
       'the limit curve; more samples shrink it.';
-  return `Vertices: the farthest refined vertex from the exact curve. ${vertices} ${POLYGON_NOTE}`;
+  const polygon = interpolatory
+    ? `${POLYGON}; it falls with the level as the chords straighten onto the limit curve.`
+    : `${POLYGON}; it tends to the same gap as the level rises, falling or not: the polygons close in on the ` +
+      'limit curve, which is not the exact one.';
+  return `Vertices: the farthest refined vertex from the exact curve. ${vertices} ${polygon}`;
 }
 
 /** Builds the layout around the given controls and point table. */
