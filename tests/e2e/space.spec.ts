@@ -68,6 +68,8 @@ test.describe('3D view: space curves', () => {
   test('a drag turns the camera, goes into the URL, and a reload restores it', async ({ page }) => {
     await open(page, 'curve=viviani');
     const before = await camera(page);
+    const preset = page.getByTestId('space-camera');
+    await expect(preset).not.toHaveValue(''); // Viviani opens at a preset camera
     const canvas = page.getByTestId('refined-curve');
     await canvas.scrollIntoViewIfNeeded();
     const box = (await canvas.boundingBox())!;
@@ -82,6 +84,8 @@ test.describe('3D view: space curves', () => {
     const after = await camera(page);
     expect(after.yaw).not.toBe(before.yaw);
     expect(after.pitch).not.toBe(before.pitch);
+    // Turned away from it, the camera menu no longer names the preset (a fresh page of the link would not).
+    await expect(preset).toHaveValue('');
     await expect.poll(() => Number(param(page, 'yaw'))).toBeCloseTo(after.yaw, 6);
     await expect.poll(() => Number(param(page, 'pitch'))).toBeCloseTo(after.pitch, 6);
     await page.reload();

@@ -20,6 +20,8 @@ export type ControlEvent =
 export interface Controls {
   readonly element: HTMLElement;
   update(state: SpaceViewState): void;
+  /** Only the camera's choice: a turn or a zoom changes nothing else of the form. */
+  updateCamera(state: SpaceViewState): void;
 }
 
 /**
@@ -173,8 +175,15 @@ export function createControls(emit: (event: ControlEvent) => void, tools?: HTML
   }
   const contextText = context.previousElementSibling as HTMLElement;
 
+  /** The preset the camera is at, or "Choose a view…" once it is turned away from every one. */
+  const showCamera = (state: SpaceViewState): void => {
+    const preset = Object.entries(CAMERA_PRESETS).find(([, p]) => p.yaw === state.yaw && p.pitch === state.pitch);
+    setProp(camera, 'value', preset ? preset[0] : '');
+  };
+
   return {
     element,
+    updateCamera: showCamera,
     update(state) {
       curve.value = state.curve;
       for (const field of Object.keys(numbers) as NumberField[]) numbers[field].value = String(state[field]);
@@ -183,8 +192,7 @@ export function createControls(emit: (event: ControlEvent) => void, tools?: HTML
       setProp(sampleButtons, 'hidden', state.curve !== 'viviani');
       for (const [level, box] of levels.boxes) box.checked = state.levels.includes(level);
       projection.value = state.projection;
-      const preset = Object.entries(CAMERA_PRESETS).find(([, p]) => p.yaw === state.yaw && p.pitch === state.pitch);
-      camera.value = preset ? preset[0] : '';
+      showCamera(state);
       context.checked = state.context;
       setText(contextText, state.curve === 'viviani' ? 'Sphere and cylinder' : 'Ball');
       exact.checked = state.exact;

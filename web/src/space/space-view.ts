@@ -137,6 +137,7 @@ class SpaceView implements SpaceViewHandle {
   private commitCamera(next: SpaceViewState): void {
     this.state = next;
     this.updateCameraAttributes();
+    this.controls.updateCamera(next);
     this.scheduleDraw();
     this.onChange(this.state);
   }
