@@ -49,9 +49,10 @@ mod user;
 mod wasm;
 
 pub use analysis::{
-    divided_differences, integer_values, scaling_function, scaling_function_with_budget, scaling_grid, smoothness,
-    smoothness_within, sobolev_exponent, structure, value_count, Deadline, HolderBounds, JsrBounds, ScalingFunction,
-    ScalingGrid, Smoothness, Structure, Witness, DEFAULT_ANALYSIS_MS, DEFAULT_VALUE_BUDGET, MAX_INTEGER_VALUES,
+    divided_differences, integer_values, integer_values_within, scaling_function, scaling_function_with_budget,
+    scaling_grid, smoothness, smoothness_within, sobolev_exponent, structure, value_count, Deadline, HolderBounds,
+    JsrBounds, ScalingFunction, ScalingGrid, Smoothness, Structure, Witness, DEFAULT_ANALYSIS_MS, DEFAULT_VALUE_BUDGET,
+    MAX_INTEGER_VALUES,
 };
 pub use error::{Error, Result};
 pub use mask::{Mask, MaskSteps, MAX_ITERATED_BITS, MAX_MASK_LEN};
@@ -61,8 +62,9 @@ pub use refine::{
     DEFAULT_MEMORY_LIMIT, MAX_DIM,
 };
 pub use report::{
-    AnalysisReport, BoundaryReport, HolderReport, JsrReport, MaskCheckReport, MaskReport, MethodReport,
-    ParameterReport, PresetReport, SnappedReport, SweepReport, SweepRowReport, SymbolReport,
+    AnalysisReport, BoundaryReport, HolderReport, IntegerValuesReport, JsrReport, MaskCheckReport, MaskReport,
+    MethodReport, ParameterReport, PresetReport, SnappedReport, SweepReport, SweepRowReport, SymbolReport,
+    MAX_REPORTED_INTEGER_VALUES,
 };
 pub use scheme::{Scheme, MAX_ARITY};
 pub use screen::{Affine, Camera, Neighbourhood, ScreenMap, ScreenPoint};

@@ -77,3 +77,15 @@ test('a comparison or construction that draws nothing says why', async ({ page }
   await expect(page.getByTestId('fig3-overlay')).toHaveCount(0);
   expect(errors).toEqual([]);
 });
+
+test('the analysis gives phi at the integers of a mask that does not interpolate, exactly', async ({ page }) => {
+  // Chaikin's is the quadratic B-spline on [-1, 2]: a control point's limit is the midpoint of two.
+  const errors = watchErrors(page);
+  const panel = page.getByTestId('smoothness');
+  await open2d(page, `${S}&${CHAIKIN}&src=mask`);
+  await expect(panel.locator('[data-fact="phi-at-integers"]')).toHaveText('φ(0), φ(1) = 1/2, 1/2');
+  await open2d(page, `${S}&${DLG}&src=mask`);
+  await expect(panel.locator('[data-fact="holder"]')).toBeVisible();
+  await expect(panel.locator('[data-fact="phi-at-integers"]')).toHaveCount(0);
+  expect(errors).toEqual([]);
+});

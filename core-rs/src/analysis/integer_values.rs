@@ -27,15 +27,24 @@ pub const MAX_INTEGER_VALUES: usize = 48;
 /// `phi(j)` at the integers of the support, exactly, as `(j_0, [phi(j_0), phi(j_0 + 1), ...])`
 /// with the zeros at both ends left out (`(0, [1])` for an interpolatory mask). `None` when the
 /// support holds more than [`MAX_INTEGER_VALUES`] integers, or when eigenvalue 1 of `T` has no
-/// eigenvector with `sum_j phi(j) = 1` or more than one (a mask without the sum rule, for
-/// instance). Exact, and so slow for wide supports of big rationals (45 integers of a binary
-/// mask of 47 coefficients: 1.8 s); the samples use [`integer_values_f64`].
+/// eigenvector with `sum_j phi(j) = 1` or more than one. One solution does not make a scaling
+/// function: `1, 1/2, 1/2` (no sum rule, no limit) has one, `1/2, 1/2`; a caller wanting point
+/// values asks for continuity first. Exact, and so slow for wide supports of big rationals (45
+/// integers of a binary mask of 47 coefficients: 1.8 s); the samples use [`integer_values_f64`].
 pub fn integer_values(mask: &Mask) -> Option<(i64, Vec<BigRational>)> {
+    integer_values_within(mask, MAX_INTEGER_VALUES)
+}
+
+/// [`integer_values`] for supports of at most `most` integers (and at most
+/// [`MAX_INTEGER_VALUES`]): `None` for wider ones, without solving. The analysis report asks with
+/// a smaller bound, as it is made at every change of a mask (a B-spline's 23 integers took
+/// 0.15 s natively, 31 took 0.5 s).
+pub fn integer_values_within(mask: &Mask, most: usize) -> Option<(i64, Vec<BigRational>)> {
     if mask.is_interpolatory() {
         return Some((0, vec![BigRational::one()]));
     }
     let a = i64::from(mask.arity());
-    let (lo, n) = integer_range(mask)?;
+    let (lo, n) = integer_range(mask).filter(|&(_, n)| n <= most)?;
     // Rows 0..n: (T - I) v = 0; row n: sum v = 1. Columns 0..n: v; column n: the right side.
     let mut rows: Vec<Vec<BigRational>> = (0..n)
         .map(|j| {

@@ -17,7 +17,7 @@ mod sobolev;
 mod structure;
 
 pub use budget::{Deadline, DEFAULT_ANALYSIS_MS};
-pub use integer_values::{integer_values, MAX_INTEGER_VALUES};
+pub use integer_values::{integer_values, integer_values_within, MAX_INTEGER_VALUES};
 pub use jsr::{JsrBounds, Witness};
 pub use scaling::{
     divided_differences, scaling_function, scaling_function_with_budget, scaling_grid, value_count, ScalingFunction,

@@ -7,8 +7,9 @@
 //! ```text
 //! points, name (schemes of the family only), arity, first, last, coefficients (exact strings),
 //! interpolatory, sum_rules, generation, reproduction, support (exact strings), support_values,
-//! symmetric, centre, holder {lower, upper, tightness, upper_exact}, sobolev, continuity,
-//! not_continuity, class, upper_assumes_stability, method {...}, smoothness_error, budget_ms,
+//! symmetric, centre, phi_at_integers {first, values (exact strings)}, holder {lower, upper,
+//! tightness, upper_exact}, sobolev, continuity, not_continuity, class, upper_assumes_stability,
+//! method {...}, smoothness_error, budget_ms,
 //! stopped_early, work_limited,
 //! snapped {sum_rules, sum_rules_as_typed, normalised, largest_change, tolerance, kept_typed_zeros}
 //! (only when printed decimals were snapped), parameter {name, value, value_f64} (only for a
@@ -32,7 +33,7 @@ pub use user::{
     BoundaryReport, MaskCheckReport, ParameterReport, PresetReport, SnappedReport, SweepReport, SweepRowReport,
 };
 
-use crate::analysis::{smoothness_within, structure, Deadline, Smoothness, DEFAULT_ANALYSIS_MS};
+use crate::analysis::{integer_values_within, smoothness_within, structure, Deadline, Smoothness, DEFAULT_ANALYSIS_MS};
 use crate::error::Result;
 use crate::mask::Mask;
 use crate::rational::rational_to_f64;
@@ -40,6 +41,11 @@ use crate::scheme::Scheme;
 use crate::symbol::Symbol;
 use num_rational::BigRational;
 use serde::Serialize;
+
+/// Most integers of a support whose `phi(j)` the report solves for, exactly: the exact solve grows
+/// fast with them (natively, B-splines: 15 integers 18 ms, 23 integers 0.15 s, 31 integers 0.5 s),
+/// and the report is made at every change of a typed mask.
+pub const MAX_REPORTED_INTEGER_VALUES: usize = 24;
 
 /// Where the smoothness numbers come from, as the report names it.
 const METHOD: &str = "joint spectral radius of the difference scheme (Rioul 1992; Daubechies-Lagarias 1992; \
@@ -79,6 +85,8 @@ pub struct AnalysisReport {
     pub symmetric: bool,
     /// Centre of symmetry of `phi`, exact.
     pub centre: Option<String>,
+    /// `phi(j)` at the integers of the support, exactly ([`crate::integer_values`]).
+    pub phi_at_integers: Option<IntegerValuesReport>,
     /// Certified bounds on the critical Hölder exponent.
     pub holder: Option<HolderReport>,
     /// The L2-Sobolev exponent.
@@ -122,6 +130,16 @@ pub struct HolderReport {
     /// The upper bound as an exact fraction `m / n`, when an eigenvalue `+-a^-m` of an `n`-fold
     /// product proves it.
     pub upper_exact: Option<String>,
+}
+
+/// `phi(first + i) = values[i]`: the scaling function at the integers, the eigenvector of
+/// eigenvalue 1 of `T = (p_{aj-i})` with `sum_j phi(j) = 1`; zeros at both ends left out.
+#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+pub struct IntegerValuesReport {
+    /// The first integer with `phi(j) != 0`.
+    pub first: i64,
+    /// `phi(first), phi(first + 1), ...`, exact (`"2/3"`).
+    pub values: Vec<String>,
 }
 
 /// The joint spectral radius computation behind the Hölder bounds.
@@ -189,6 +207,7 @@ impl AnalysisReport {
             support_values: [rational_to_f64(lo), rational_to_f64(hi)],
             symmetric: st.symmetric,
             centre: st.centre.as_ref().map(ToString::to_string),
+            phi_at_integers: None,
             holder: None,
             sobolev: None,
             continuity: -1,
@@ -206,6 +225,12 @@ impl AnalysisReport {
         match smoothness_within(mask, deadline) {
             Ok(s) => report.set_smoothness(&s),
             Err(e) => report.smoothness_error = Some(e.to_string()),
+        }
+        // Point values only of a continuous phi: the system may have one solution without it
+        // (`1, 1/2, 1/2`, no sum rule, gives 1/2, 1/2), which would be no value of anything.
+        if report.continuity >= 0 {
+            report.phi_at_integers = integer_values_within(mask, MAX_REPORTED_INTEGER_VALUES)
+                .map(|(first, values)| IntegerValuesReport { first, values: strings(&values) });
         }
         report
     }
@@ -342,5 +367,35 @@ mod tests {
             "{j}"
         );
         assert!(!j.contains("\"points\"") && !j.contains("\"name\""), "{j}");
+        // One solution of the integers' system, but no limit: no values of a phi that is not there.
+        assert!(j.contains("\"phi_at_integers\":null"), "{j}");
+    }
+
+    fn b_spline(degree: u32) -> Mask {
+        let mut row = vec![BigRational::from_integer(1.into())];
+        for _ in 0..=degree {
+            let mut next = vec![BigRational::from_integer(0.into()); row.len() + 1];
+            for (i, c) in row.iter().enumerate() {
+                next[i] += c;
+                next[i + 1] += c;
+            }
+            row = next;
+        }
+        let scale = BigRational::from_integer(num_bigint::BigInt::from(2).pow(degree));
+        Mask::new(2, 0, row.into_iter().map(|c| c / &scale).collect()).unwrap()
+    }
+
+    #[test]
+    fn phi_at_the_integers_is_reported_exactly_for_continuous_limits_of_reasonable_support() {
+        let cubic = AnalysisReport::new(&b_spline(3), None);
+        let phi = cubic.phi_at_integers.expect("the cubic B-spline is continuous");
+        assert_eq!((phi.first, phi.values), (1, vec!["1/6".to_string(), "2/3".into(), "1/6".into()]));
+        let s = Scheme::new(4, 2).unwrap();
+        let dlg = AnalysisReport::new(&Mask::from_scheme(&s), Some(&s)).phi_at_integers.unwrap();
+        assert_eq!((dlg.first, dlg.values), (0, vec!["1".to_string()]));
+        // Degree 23: 25 integers in its support [0, 24], one more than the report solves for.
+        assert!(AnalysisReport::within(&b_spline(22), None, 2000).phi_at_integers.is_some());
+        let wide = AnalysisReport::within(&b_spline(23), None, 2000);
+        assert!(wide.continuity >= 0 && wide.phi_at_integers.is_none(), "{}", wide.class);
     }
 }

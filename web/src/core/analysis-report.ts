@@ -18,6 +18,8 @@ export interface Analysis {
   readonly support_values: readonly [number, number];
   readonly symmetric: boolean;
   readonly centre: string | null;
+  /** φ(first + i) = values[i], exact; null unless continuity is proven (cores before it: absent). */
+  readonly phi_at_integers?: { readonly first: number; readonly values: readonly string[] } | null;
   // The core writes a bound that is not finite (a joint spectral radius bound that overflowed, as
   // for the tension scheme at w = 1e300) as null, and then `tightness` too.
   readonly holder: {
@@ -147,12 +149,32 @@ export function analysisFacts(a: Analysis): Fact[] {
   facts.push({ key: 'generation', label: 'Generates polynomials of degree', value: degree(a.generation) });
   facts.push({ key: 'reproduction', label: 'Reproduces polynomials of degree', value: degree(a.reproduction) });
   facts.push({ key: 'support', label: 'Support of φ', value: `[${a.support[0]}, ${a.support[1]}]` });
+  const atIntegers = integerValuesText(a);
+  if (atIntegers) facts.push(atIntegers);
   facts.push({
     key: 'symmetric',
     label: 'Symmetric',
     value: a.symmetric ? (a.centre !== null ? `yes, about ${a.centre}` : 'yes') : 'no',
   });
   return facts;
+}
+
+/**
+ * φ at the integers, for a mask that does not interpolate (an interpolating one has φ(j) = δ_j0):
+ * "φ(−1), φ(0), φ(1) = 1/6, 2/3, 1/6", where a control point's limit lies as a stencil.
+ */
+function integerValuesText(a: Analysis): Fact | null {
+  const phi = a.phi_at_integers;
+  if (a.interpolatory || !phi || phi.values.length === 0) return null;
+  const at = (i: number): string => `φ(${String(phi.first + i).replace('-', '−')})`;
+  const args =
+    phi.values.length <= 3 ? phi.values.map((_, i) => at(i)).join(', ') : `${at(0)} … ${at(phi.values.length - 1)}`;
+  return {
+    key: 'phi-at-integers',
+    label: 'φ at the integers',
+    value: `${args} = ${phi.values.join(', ')}`,
+    title: 'exact; the limit curve at control point k is the sum over j of φ(j) p_(k−j)',
+  };
 }
 
 function classTitle(a: Analysis): string {

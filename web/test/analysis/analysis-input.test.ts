@@ -176,6 +176,25 @@ describe('the analysis as facts', () => {
     expect(facts.reproduction.value).toBe('none (not even constants)');
     expect(JSON.stringify(analysisFacts(wild))).not.toMatch(/null|NaN|undefined/);
   });
+  it('gives phi at the integers of a mask that does not interpolate, exactly, and none of one that does', () => {
+    const cubic: Analysis = {
+      ...BINARY_4,
+      interpolatory: false,
+      phi_at_integers: { first: -1, values: ['1/6', '2/3', '1/6'] },
+    };
+    const fact = analysisFacts(cubic).find((f) => f.key === 'phi-at-integers');
+    expect(fact?.value).toBe('φ(−1), φ(0), φ(1) = 1/6, 2/3, 1/6');
+    const wide: Analysis = {
+      ...cubic,
+      phi_at_integers: { first: 1, values: ['1/120', '13/60', '11/20', '13/60', '1/120'] },
+    };
+    expect(analysisFacts(wide).find((f) => f.key === 'phi-at-integers')?.value).toBe(
+      'φ(1) … φ(5) = 1/120, 13/60, 11/20, 13/60, 1/120',
+    );
+    const interpolating: Analysis = { ...BINARY_4, phi_at_integers: { first: 0, values: ['1'] } };
+    expect(analysisFacts(interpolating).some((f) => f.key === 'phi-at-integers')).toBe(false);
+    expect(analysisFacts({ ...cubic, phi_at_integers: null }).some((f) => f.key === 'phi-at-integers')).toBe(false);
+  });
   it('lists the facts in order with the class first', () => {
     const f = analysisFacts(BINARY_4);
     expect(f.map((x) => x.key)).toEqual([
