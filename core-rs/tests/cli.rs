@@ -219,11 +219,36 @@ fn a_boundary_far_out_is_bracketed_in_bounded_steps_and_printed_as_numbers() {
     assert_eq!(out.status.code(), Some(0), "{stderr}");
     let rows: Vec<&str> = stdout.lines().collect();
     assert_eq!(rows.len(), 2, "{stdout}");
-    assert!(rows[1].starts_with("9.99999999999") && rows[1].ends_with("e398,0,-1"), "{stdout}");
+    assert!(rows[1].starts_with("9.99999999999") && rows[1].ends_with("e398,0,-1,false"), "{stdout}");
     assert!(!stdout.contains("inf") && !stdout.contains("NaN"), "{stdout}");
-    assert_eq!(stderr.lines().count(), 1, "{stderr}");
-    assert!(stderr.starts_with("asub sweep: the class changes between 9.99999999999"), "{stderr}");
+    // The bracket is wide, and C^0 is neither proven nor refuted at its high end (the lower
+    // bound, 1e-12, within its rounding margin of 0): two lines.
+    assert_eq!(stderr.lines().count(), 2, "{stderr}");
+    assert!(stderr.starts_with("asub sweep: the certified class changes between 9.99999999999"), "{stderr}");
     assert!(stderr.contains("wider than 0.0001, because the bisection stops after 64 analyses"), "{stderr}");
+    assert!(stderr.lines().nth(1).unwrap_or_default().contains("C^0 is neither proven nor refuted"), "{stderr}");
+}
+
+/// Near w = 0 the 4-point scheme's bounds bracket 1: C^1 (true for every small w > 0) is proven
+/// only from about 3/5120, and the line on stderr says that what changes there is what is proven.
+#[test]
+fn a_limit_of_what_is_proven_is_said_on_stderr() {
+    let args = ["sweep", "--arity", "2", "--mask", "-w,0,1/2+w,1,1/2+w,0,-w", "--param", "w=0:1/4:21", "--boundaries"];
+    let out = run(&args, b"");
+    let (stdout, stderr) = (String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
+    assert_eq!(out.status.code(), Some(0), "{stderr}");
+    assert_eq!(stdout.lines().filter(|l| l.ends_with(",false")).count(), 1, "{stdout}");
+    assert_eq!(stderr.lines().count(), 1, "{stderr}");
+    let line = stderr.lines().next().unwrap_or_default();
+    assert!(
+        line.starts_with("asub sweep: between 0.00048828125 and 0.0005859375 only what the analysis proves"),
+        "{line}"
+    );
+    assert!(
+        line.contains("C^1 is proven at 0.0005859375; at 0.00048828125 C^1 is neither proven nor refuted"),
+        "{line}"
+    );
+    assert!(line.contains("(Hölder bounds [0.99") && line.contains("the search used its whole work"), "{line}");
 }
 
 /// The case that ran for minutes: 1040 analyses, the bracket halved from 2.5e307 to 1e-4. About
@@ -247,7 +272,7 @@ fn a_sweep_over_a_huge_range_finds_its_boundary_in_seconds() {
     assert_eq!(out.status.code(), Some(0), "{}", String::from_utf8_lossy(&out.stderr));
     let stdout = String::from_utf8_lossy(&out.stdout);
     let row = stdout.lines().nth(1).unwrap_or_else(|| panic!("no boundary: {stdout}"));
-    let cells: Vec<f64> = row.split(',').map(|x| x.parse().unwrap()).collect();
+    let cells: Vec<f64> = row.split(',').take(4).map(|x| x.parse().unwrap()).collect();
     assert!(cells[1] - cells[0] <= 1e-4 && cells[0] < 0.5 && 0.5 <= cells[1] + 1e-4, "{stdout}");
 }
 

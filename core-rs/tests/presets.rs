@@ -67,6 +67,11 @@ fn located(found: &[Boundary], below: i32, above: i32) -> Vec<(f64, f64)> {
         .collect()
 }
 
+/// Whether each boundary from `below` to `above` is a proven class change.
+fn proven(found: &[Boundary], below: i32, above: i32) -> Vec<bool> {
+    found.iter().filter(|b| b.below == below && b.above == above).map(Boundary::proven).collect()
+}
+
 /// Hechler, Mößner and Reif (2009): C^1 exactly for 0 < w < w*, w* the real root of
 /// 32 w^3 + 4 w - 1 = 0 (0.192729...). The certified sweep finds its upper end to 1e-4.
 #[test]
@@ -80,10 +85,21 @@ fn four_point_c1_range_of_hechler_moessner_reif() {
     assert_eq!(up.len(), 1, "{found:?}");
     let (low, high) = up[0];
     assert!(high - low <= 1e-4 && low <= w_star + 1e-6 && w_star - 1e-4 <= high, "{low} {high}");
-    // The lower end: certified C^1 starts just above 0 (the Hölder exponent tends to 1 there).
+    // Proven on both sides: "C^1, not C^2" below, "C^0, not C^1" above.
+    assert_eq!(proven(&found, 1, 0), [true]);
+    let b = found.iter().find(|b| b.below == 1).unwrap();
+    assert!(b.at_low.settled() && b.at_high.settled() && b.at_high.class == "C^0, not C^1", "{b:?}");
+    // The lower end: certified C^1 starts just above 0 (the Hölder exponent tends to 1 there) ...
     let start = located(&found, 0, 1);
     assert_eq!(start.len(), 1, "{found:?}");
     assert!(start[0].0 >= 0.0 && start[0].1 < 0.02, "{start:?}");
+    // ... but that is where the proof of C^1 ends, not the class (C^1 for every small w > 0,
+    // Dyn, Gregory and Levin 1987): below it the bounds bracket 1, C^1 neither proven nor refuted.
+    assert_eq!(proven(&found, 0, 1), [false]);
+    let b = found.iter().find(|b| b.above == 1).unwrap();
+    assert!(!b.at_low.settled() && b.at_low.not_continuity == Some(2), "{b:?}");
+    let (lower, upper) = (b.at_low.holder_lower.unwrap(), b.at_low.holder_upper.unwrap());
+    assert!(lower < 1.0 && 1.0 < upper, "{lower} {upper}");
 }
 
 #[test]
@@ -110,6 +126,9 @@ fn ternary_four_point_c2_range() {
     // and within 1e-4 of its ends.
     assert!(up[0].1 > 1.0 / 15.0 && up[0].1 - 1.0 / 15.0 < 1e-4, "{up:?}");
     assert!(down[0].0 < 1.0 / 9.0 && 1.0 / 9.0 - down[0].0 < 1e-4, "{down:?}");
+    // Both are proven class changes: "C^1, not C^2" beside "C^2, not C^3".
+    assert_eq!((proven(&found, 1, 2), proven(&found, 2, 1)), (vec![true], vec![true]));
+    assert!(found.iter().all(|b| b.at_low.settled() && b.at_high.settled()), "{found:?}");
 }
 
 #[test]

@@ -187,6 +187,14 @@ pub struct SweepRowReport {
     pub snapped: bool,
     /// Why there is no analysis, or `null`.
     pub error: Option<String>,
+    /// Smallest `j` with "not `C^j`" proven, or `null` (`0` for a mask that does not converge).
+    /// The class is settled when `j = continuity + 1`; otherwise `C^(continuity + 1)` is neither
+    /// proven nor refuted here.
+    pub not_continuity: Option<u32>,
+    /// Whether the bounds' search used its whole fixed work, leaving them apart.
+    pub work_limited: bool,
+    /// Whether the analysis ran out of time (the bounds hold, not tight).
+    pub stopped_early: bool,
 }
 
 impl SweepRowReport {
@@ -202,6 +210,9 @@ impl SweepRowReport {
             class: row.class.clone(),
             snapped: row.snapped,
             error: row.error.clone(),
+            not_continuity: row.not_continuity,
+            work_limited: row.work_limited,
+            stopped_early: row.stopped_early,
         }
     }
 
@@ -229,6 +240,14 @@ pub struct BoundaryReport {
     /// Whether `high - low` is at most 1e-4: `false` when the bisection's
     /// [`crate::MAX_BISECTION_STEPS`] ran out first (a boundary far from 0).
     pub within_tolerance: bool,
+    /// Whether the class itself changes in the bracket ([`crate::Boundary::proven`]): `C^m`,
+    /// `m = max(below, above)`, is proven on one side and refuted on the other. `false` when the
+    /// other side leaves `C^m` open: only what the analysis can prove changes there.
+    pub proven: bool,
+    /// The analysis at `low` (a row of the sweep).
+    pub at_low: SweepRowReport,
+    /// The analysis at `high`.
+    pub at_high: SweepRowReport,
 }
 
 impl BoundaryReport {
@@ -247,6 +266,9 @@ impl BoundaryReport {
             below: b.below,
             above: b.above,
             within_tolerance: b.within_tolerance(),
+            proven: b.proven(),
+            at_low: SweepRowReport::new(&b.at_low),
+            at_high: SweepRowReport::new(&b.at_high),
         }
     }
 }

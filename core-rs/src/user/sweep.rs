@@ -14,6 +14,15 @@
 //! tends to an integer only slowly (the 4-point scheme at `w -> 0+`), the proof of `C^m` needs a
 //! tighter bound than the work budget allows, and the certified region ends a little inside the
 //! true one.
+//!
+//! So a change of the certified class is one of two kinds, and [`Boundary::proven`] tells them
+//! apart. Where one side proves `C^m` and the other proves "not `C^m`" (the 4-point scheme at
+//! `w* = 0.19273`: "C^1, not C^2" below, "C^0, not C^1" above) the class itself changes in the
+//! bracket. Where the other side leaves `C^m` open (its bounds bracket the integer `m`: "C^0, not
+//! C^2" at `w = 1/2048`, the search having used its whole work) only what the analysis can prove
+//! changes there, and nothing is known of the class: the 4-point scheme is `C^1` for every
+//! `0 < w < w*` (Dyn, Gregory and Levin 1987; Hechler, Mößner and Reif 2009), yet `C^1` is proven
+//! only from about `w = 3/5120`.
 
 use crate::analysis::smoothness;
 use crate::error::{Error, Result};
@@ -49,8 +58,17 @@ pub struct SweepRow {
     pub sobolev: Option<f64>,
     /// Largest `m` with `C^m` proven; `-1` when not even continuity is proven.
     pub continuity: i32,
+    /// Smallest `j` with "not `C^j`" proven, if any: `Some(0)` also for a mask that satisfies no
+    /// sum rule (the scheme does not converge, so there is no continuous limit). The class is
+    /// settled when `j = continuity + 1`; below `j - 1` it leaves `C^(continuity + 1)` open.
+    pub not_continuity: Option<u32>,
     /// The class in words ("C^1, not C^2", "does not converge", ...).
     pub class: String,
+    /// Whether the search for the bounds used its whole fixed work and left them apart (more time
+    /// would not narrow them), as [`crate::AnalysisReport::work_limited`].
+    pub work_limited: bool,
+    /// Whether the analysis ran out of time: the bounds hold but are not tight.
+    pub stopped_early: bool,
     /// Whether the typed decimals were snapped at this value.
     pub snapped: bool,
     /// Why there is no analysis, when there is none.
@@ -61,6 +79,17 @@ impl SweepRow {
     /// The value rounded to `f64`.
     pub fn value_f64(&self) -> f64 {
         self.value.to_f64().unwrap_or(f64::NAN)
+    }
+
+    /// Whether the class is settled: `C^m` and "not `C^(m + 1)`" both proven (or "not `C^0`"
+    /// with nothing proven). `false` for a value without an analysis.
+    pub fn settled(&self) -> bool {
+        self.not_continuity.map(i64::from) == Some(i64::from(self.continuity) + 1)
+    }
+
+    /// Whether "not `C^m`" is proven here.
+    pub fn refutes(&self, m: i32) -> bool {
+        self.not_continuity.is_some_and(|j| i64::from(j) <= i64::from(m))
     }
 }
 
@@ -89,7 +118,10 @@ pub fn smoothness_at(mask: &ParametricMask, value: &BigRational) -> SweepRow {
         holder_upper: None,
         sobolev: None,
         continuity: -1,
+        not_continuity: None,
         class: class.into(),
+        work_limited: false,
+        stopped_early: false,
         snapped: false,
         error: Some(error),
     };
@@ -104,14 +136,19 @@ pub fn smoothness_at(mask: &ParametricMask, value: &BigRational) -> SweepRow {
             holder_upper: Some(s.holder.upper),
             sobolev: s.sobolev,
             continuity: s.continuity,
+            not_continuity: s.not_continuity,
             class: s.class(),
+            // As the analysis report says it: never both (out of time, more time may narrow them).
+            work_limited: s.jsr.work_limited && !s.stopped_early,
+            stopped_early: s.stopped_early,
             snapped: evaluated.snapped.is_some(),
             error: None,
         },
         Err(e) => {
-            let class =
-                if crate::symbol::sum_rule_order(&evaluated.mask) == 0 { "does not converge" } else { "not analysed" };
-            SweepRow { snapped: evaluated.snapped.is_some(), ..failed(e.to_string(), class) }
+            let diverges = crate::symbol::sum_rule_order(&evaluated.mask) == 0;
+            let class = if diverges { "does not converge" } else { "not analysed" };
+            let not_continuity = diverges.then_some(0);
+            SweepRow { snapped: evaluated.snapped.is_some(), not_continuity, ..failed(e.to_string(), class) }
         }
     }
 }
@@ -141,8 +178,9 @@ pub fn sweep(
 
 /// A change of the certified class between two parameter values at most
 /// [`BOUNDARY_TOLERANCE`] apart (unless [`MAX_BISECTION_STEPS`] did not take it so far: see
-/// [`Boundary::within_tolerance`]).
-#[derive(Clone, Debug, PartialEq, Eq)]
+/// [`Boundary::within_tolerance`]): a change of the class itself when [`Boundary::proven`], else
+/// only of what the analysis can prove (see the module documentation).
+#[derive(Clone, Debug, PartialEq)]
 pub struct Boundary {
     /// The value on the low side.
     pub low: BigRational,
@@ -152,6 +190,10 @@ pub struct Boundary {
     pub below: i32,
     /// The same at `high`.
     pub above: i32,
+    /// The analysis at `low`.
+    pub at_low: SweepRow,
+    /// The analysis at `high`.
+    pub at_high: SweepRow,
 }
 
 /// [`BOUNDARY_TOLERANCE`], exact.
@@ -170,6 +212,27 @@ impl Boundary {
     pub fn within_tolerance(&self) -> bool {
         self.width() <= tolerance()
     }
+
+    /// The higher of the two certified classes, `m`: `C^m` is proven on one side.
+    pub fn proven_class(&self) -> i32 {
+        self.below.max(self.above)
+    }
+
+    /// The side that does not prove `C^m` ([`Boundary::proven_class`]): `at_low` or `at_high`.
+    pub fn other_side(&self) -> &SweepRow {
+        if self.below < self.above {
+            &self.at_low
+        } else {
+            &self.at_high
+        }
+    }
+
+    /// Whether the class itself changes in the bracket: the other side proves "not `C^m`". When
+    /// it does not, `C^m` is neither proven nor refuted there (its bounds bracket the integer, or
+    /// it has no analysis) and only what the analysis can prove changes.
+    pub fn proven(&self) -> bool {
+        self.other_side().refutes(self.proven_class())
+    }
 }
 
 /// The class boundaries between neighbouring rows of a sweep, each bisected to
@@ -177,32 +240,28 @@ impl Boundary {
 pub fn boundaries(mask: &ParametricMask, rows: &[SweepRow]) -> Vec<Boundary> {
     rows.windows(2)
         .filter(|pair| pair[0].continuity != pair[1].continuity)
-        .map(|pair| bisect(mask, (&pair[0].value, pair[0].continuity), (&pair[1].value, pair[1].continuity)))
+        .map(|pair| bisect(mask, &pair[0], &pair[1]))
         .collect()
 }
 
 /// The class boundary between `lo` and `hi` (`lo <= hi`), bisected to [`BOUNDARY_TOLERANCE`];
 /// `None` when their certified classes agree.
 pub fn boundary_between(mask: &ParametricMask, lo: &BigRational, hi: &BigRational) -> Option<Boundary> {
-    let (below, above) = (smoothness_at(mask, lo).continuity, smoothness_at(mask, hi).continuity);
-    (below != above && lo <= hi).then(|| bisect(mask, (lo, below), (hi, above)))
+    let (below, above) = (smoothness_at(mask, lo), smoothness_at(mask, hi));
+    (below.continuity != above.continuity && lo <= hi).then(|| bisect(mask, &below, &above))
 }
 
 /// Bisects between two values of different certified class, in exact rationals.
-fn bisect(mask: &ParametricMask, low: (&BigRational, i32), high: (&BigRational, i32)) -> Boundary {
-    bisect_with(|value| smoothness_at(mask, value).continuity, low, high)
+fn bisect(mask: &ParametricMask, low: &SweepRow, high: &SweepRow) -> Boundary {
+    bisect_with(|value| smoothness_at(mask, value), low, high)
 }
 
-/// Bisects between two values of different class, `continuity(value)` the class at a value:
-/// at most [`MAX_BISECTION_STEPS`] values are tried, split by [`split`].
-fn bisect_with(
-    mut continuity: impl FnMut(&BigRational) -> i32,
-    low: (&BigRational, i32),
-    high: (&BigRational, i32),
-) -> Boundary {
+/// Bisects between two rows of different class, `analyse(value)` the row at a value: at most
+/// [`MAX_BISECTION_STEPS`] values are tried, split by [`split`].
+fn bisect_with(mut analyse: impl FnMut(&BigRational) -> SweepRow, low: &SweepRow, high: &SweepRow) -> Boundary {
     let tolerance = tolerance();
-    let (mut lo, mut hi) = (low.0.clone(), high.0.clone());
-    let (below, mut above) = (low.1, high.1);
+    let (mut lo, mut hi) = (low.value.clone(), high.value.clone());
+    let (mut at_low, mut at_high) = (low.clone(), high.clone());
     for step in 0..MAX_BISECTION_STEPS {
         let width = &hi - &lo;
         if width <= tolerance {
@@ -212,15 +271,15 @@ fn bisect_with(
         // plain halving could finish is bisected exactly as before the cap), by magnitude beyond.
         let halvings_reach = &tolerance * BigRational::from_integer(BigInt::one() << (MAX_BISECTION_STEPS - step));
         let mid = if width <= halvings_reach { midpoint(&lo, &hi) } else { split(&lo, &hi) };
-        let c = continuity(&mid);
-        if c == below {
-            lo = mid;
+        let row = analyse(&mid);
+        // The half whose ends still differ, the low one first: the lowest change is found.
+        if row.continuity == at_low.continuity {
+            (lo, at_low) = (mid, row);
         } else {
-            hi = mid;
-            above = c;
+            (hi, at_high) = (mid, row);
         }
     }
-    Boundary { low: lo, high: hi, below, above }
+    Boundary { low: lo, high: hi, below: at_low.continuity, above: at_high.continuity, at_low, at_high }
 }
 
 /// `(lo + hi) / 2`.
@@ -296,10 +355,31 @@ mod tests {
         let mut tried = 0;
         let class = |v: &BigRational| {
             tried += 1;
-            i32::from(v < at)
+            settled(v, i32::from(v < at))
         };
-        let b = bisect_with(class, (lo, 1), (hi, 0));
+        let b = bisect_with(class, &settled(lo, 1), &settled(hi, 0));
         (b, tried)
+    }
+
+    /// A row of settled class `C^c, not C^(c + 1)` at `value`.
+    fn settled(value: &BigRational, c: i32) -> SweepRow {
+        row(value, c, Some((c + 1) as u32))
+    }
+
+    fn row(value: &BigRational, continuity: i32, not_continuity: Option<u32>) -> SweepRow {
+        SweepRow {
+            value: value.clone(),
+            holder_lower: Some(0.5),
+            holder_upper: Some(0.5),
+            sobolev: None,
+            continuity,
+            not_continuity,
+            class: String::new(),
+            work_limited: false,
+            stopped_early: false,
+            snapped: false,
+            error: None,
+        }
     }
 
     #[test]
@@ -350,6 +430,41 @@ mod tests {
         assert_eq!(floor_log2(&q(7, 2)), 1);
         assert_eq!(floor_log2(&q(8, 1)), 3);
         assert_eq!(floor_log2(&q(17, 2)), 3);
+    }
+
+    #[test]
+    fn a_boundary_is_proven_only_when_the_other_side_refutes_the_class() {
+        let (lo, hi) = (q(0, 1), q(1, 1));
+        let boundary = |at_low: SweepRow, at_high: SweepRow| Boundary {
+            low: at_low.value.clone(),
+            high: at_high.value.clone(),
+            below: at_low.continuity,
+            above: at_high.continuity,
+            at_low,
+            at_high,
+        };
+        // "C^0, not C^2" beside "C^1, not C^2": C^1 is open on the low side (the 4-point scheme
+        // near w = 0), so only what is proven changes.
+        let open = boundary(row(&lo, 0, Some(2)), settled(&hi, 1));
+        assert!(!open.at_low.settled() && open.at_high.settled());
+        assert_eq!((open.proven_class(), open.other_side().value.clone()), (1, lo.clone()));
+        assert!(!open.proven());
+        // Either way round, and with nothing refuted at all.
+        assert!(!boundary(settled(&lo, 1), row(&hi, 0, None)).proven());
+        // "C^1, not C^2" beside "C^0, not C^1" (the 4-point scheme at w* = 0.19273): proven.
+        let change = boundary(settled(&lo, 1), settled(&hi, 0));
+        assert!(change.proven() && change.at_low.settled() && change.at_high.settled());
+        // Not C^2 proven below, C^2 above: the class changes, whatever C^1 does below.
+        assert!(boundary(row(&lo, 0, Some(2)), settled(&hi, 2)).proven());
+        // A value without analysis proves nothing; one that does not converge is not C^0.
+        let m = ParametricMask::parse(2, "w, 1, 1/2", None).unwrap();
+        let none = smoothness_at(&m, &q(1, 1));
+        assert_eq!((none.class.as_str(), none.not_continuity), ("not a mask", None));
+        assert!(!boundary(settled(&lo, 0), SweepRow { value: hi.clone(), ..none }).proven());
+        let d = ParametricMask::parse(2, "1+w, 1-w", Some(0)).unwrap();
+        let diverges = smoothness_at(&d, &q(1, 2));
+        assert_eq!((diverges.class.as_str(), diverges.not_continuity), ("does not converge", Some(0)));
+        assert!(diverges.settled() && boundary(settled(&lo, 0), SweepRow { value: hi, ..diverges }).proven());
     }
 
     #[test]

@@ -54,7 +54,8 @@ impl UserMask {
 
     /// The smoothness at the parameter value `value` (exact text), as one JSON row:
     /// `{"value", "value_f64", "holder_lower", "holder_upper", "sobolev", "continuity", "class",
-    /// "snapped", "error"}`. For a sweep in a worker, one value per call (progress, cancelling).
+    /// "snapped", "error", "not_continuity", "work_limited", "stopped_early"}`. For a sweep in a
+    /// worker, one value per call (progress, cancelling).
     #[wasm_bindgen(js_name = smoothnessAt)]
     pub fn smoothness_at(
         &self,
@@ -79,7 +80,9 @@ impl UserMask {
 
     /// Where the certified class changes between `lo` and `hi`, bisected to 1e-4 in at most
     /// [`crate::MAX_BISECTION_STEPS`] analyses: `{"low", "high", "low_f64", "high_f64", "below",
-    /// "above", "within_tolerance"}`, or `null` when both sides have the same class.
+    /// "above", "within_tolerance", "proven", "at_low", "at_high"}` (`proven`: the class itself
+    /// changes, not only what is proven; `at_low`, `at_high`: the rows at the ends, as
+    /// `smoothnessAt`), or `null` when both sides have the same class.
     #[wasm_bindgen(js_name = boundaryBetween)]
     pub fn boundary_between(
         &self,

@@ -74,7 +74,7 @@ fn flag_line(command: &str, flag: &str) -> (&'static str, String) {
             format!("COUNT ({MIN_SWEEP_COUNT} to {MAX_SWEEP_COUNT}) equally spaced exact values from LO to HI"),
         ),
         "param" => ("NAME=VALUE", "the exact value of the mask's parameter (a mask with one needs it)".into()),
-        "boundaries" => ("", "print low,high,below,above instead: where the proven class changes".into()),
+        "boundaries" => ("", "low,high,below,above,proven instead: where the proven class changes".into()),
         _ => ("", String::new()),
     }
 }

@@ -1,5 +1,8 @@
 //! `asub sweep`: the smoothness of a mask against its parameter, as CSV (one line per value), or
-//! with `--boundaries` where the certified class changes.
+//! with `--boundaries` where the certified class changes: `proven` says whether the class itself
+//! changes there or only what the analysis can prove (then a line on stderr says what is left
+//! open, and how: the 4-point scheme is C^1 for every small w > 0, but C^1 is proven only from
+//! about w = 3/5120).
 
 use super::args::{shown, Args};
 use super::csv::{format_bracket, format_f64, format_rational};
@@ -58,9 +61,48 @@ fn note_wide(b: &Boundary) {
     let (low, high) = format_bracket(&b.low, &b.high);
     let _ = writeln!(
         std::io::stderr(),
-        "asub sweep: the class changes between {low} and {high}, a bracket {} wide: wider than {BOUNDARY_TOLERANCE}, \
-         because the bisection stops after {MAX_BISECTION_STEPS} analyses",
+        "asub sweep: the certified class changes between {low} and {high}, a bracket {} wide: \
+         wider than {BOUNDARY_TOLERANCE}, because the bisection stops after {MAX_BISECTION_STEPS} analyses",
         text(&b.width()),
+    );
+}
+
+/// Hölder bounds as `[0.9927, 1.0028]`: to 4 decimals, or in full when those would not tell
+/// them apart.
+fn bounds_text(lower: f64, upper: f64) -> String {
+    if (lower * 1e4).round() == (upper * 1e4).round() {
+        format!("[{lower}, {upper}]")
+    } else {
+        format!("[{lower:.4}, {upper:.4}]")
+    }
+}
+
+/// Says on stderr what a boundary that is not [`Boundary::proven`] leaves open: `C^m` is proven
+/// on one side and neither proven nor refuted on the other (with its bounds, and why they stay
+/// apart), so the class need not change there at all.
+fn note_open(b: &Boundary) {
+    let m = b.proven_class();
+    let other = b.other_side();
+    let (low, high) = format_bracket(&b.low, &b.high);
+    let (at, open_at) = if b.below < b.above { (&high, &low) } else { (&low, &high) };
+    let why = if other.stopped_early {
+        ", the analysis ran out of time"
+    } else if other.work_limited {
+        ", the search used its whole work"
+    } else {
+        ""
+    };
+    let left = match (&other.error, other.holder_lower, other.holder_upper) {
+        (Some(e), _, _) => format!("there is no analysis ({e})"),
+        (None, Some(lo), Some(hi)) => {
+            format!("C^{m} is neither proven nor refuted (Hölder bounds {}{why})", bounds_text(lo, hi))
+        }
+        _ => format!("C^{m} is neither proven nor refuted{why}"),
+    };
+    let _ = writeln!(
+        std::io::stderr(),
+        "asub sweep: between {low} and {high} only what the analysis proves changes, not the class: \
+         C^{m} is proven at {at}; at {open_at} {left}",
     );
 }
 
@@ -71,12 +113,15 @@ pub(super) fn sweep_csv(args: &Args, out: &mut impl Write) -> Result<(), Failure
     let (name, lo, hi, count) = sweep_range(args, &mask)?;
     let rows = sweep(&mask, &lo, &hi, count, |_, _| true)?;
     if args.boundaries {
-        writeln!(out, "low,high,below,above")?;
+        writeln!(out, "low,high,below,above,proven")?;
         for b in boundaries(&mask, &rows) {
             let (low, high) = format_bracket(&b.low, &b.high);
-            writeln!(out, "{low},{high},{},{}", b.below, b.above)?;
+            writeln!(out, "{low},{high},{},{},{}", b.below, b.above, b.proven())?;
             if !b.within_tolerance() {
                 note_wide(&b);
+            }
+            if !b.proven() {
+                note_open(&b);
             }
         }
         return Ok(());

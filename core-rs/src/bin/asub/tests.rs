@@ -148,11 +148,27 @@ fn sweep_prints_one_csv_line_per_value() {
     assert!(e.contains("no parameter"), "{e}");
     let b = cli(&["sweep", "--arity", "2", "--mask", tension, "--param", "w=1/8:1/4:3", "--boundaries"], "").unwrap();
     let rows: Vec<&str> = b.lines().collect();
-    assert_eq!(rows[0], "low,high,below,above");
+    assert_eq!(rows[0], "low,high,below,above,proven");
     assert_eq!(rows.len(), 2, "{b}");
-    let cells: Vec<f64> = rows[1].split(',').map(|x| x.parse().unwrap()).collect();
+    let cells: Vec<f64> = rows[1].split(',').take(4).map(|x| x.parse().unwrap()).collect();
     assert!(cells[1] - cells[0] <= 1e-4 && cells[0] < 0.192730 && 0.192729 < cells[1], "{b}");
     assert_eq!((cells[2], cells[3]), (1.0, 0.0));
+    // "C^1, not C^2" below, "C^0, not C^1" above: the class itself changes at w* = 0.19273.
+    assert!(rows[1].ends_with(",1,0,true"), "{b}");
+}
+
+#[test]
+fn a_limit_of_what_is_proven_is_not_a_proven_boundary() {
+    // The 4-point scheme is C^1 for every 0 < w < 0.19273 (Dyn, Gregory and Levin 1987; Hechler,
+    // Mößner and Reif 2009), but near w = 0 the bounds bracket 1 and C^1 is proven only from
+    // about 3/5120: the change found there is of what is proven, not of the class.
+    let tension = "-w, 0, 1/2+w, 1, 1/2+w, 0, -w";
+    let b = cli(&["sweep", "--arity", "2", "--mask", tension, "--param", "w=0:1/4:21", "--boundaries"], "").unwrap();
+    let rows: Vec<&str> = b.lines().collect();
+    assert_eq!(rows.len(), 3, "{b}");
+    assert!(rows[1].ends_with(",0,1,false") && rows[2].ends_with(",1,0,true"), "{b}");
+    let cells: Vec<f64> = rows[1].split(',').take(2).map(|x| x.parse().unwrap()).collect();
+    assert!(cells[0] > 0.0 && cells[1] < 0.001, "{b}");
 }
 
 #[test]
@@ -175,22 +191,26 @@ fn a_boundary_over_a_huge_range_is_found_in_few_steps() {
     let b = cli(&["sweep", "-a", "2", "--mask", "w,1,1-w", "--param", "w=1/2:1e308:5", "--boundaries"], "").unwrap();
     let rows: Vec<&str> = b.lines().collect();
     assert_eq!(rows.len(), 2, "{b}");
-    let cells: Vec<f64> = rows[1].split(',').map(|x| x.parse().unwrap()).collect();
+    let cells: Vec<f64> = rows[1].split(',').take(4).map(|x| x.parse().unwrap()).collect();
     assert!(cells[1] - cells[0] <= 1e-4 && cells[0] < 1.0 && 1.0 <= cells[1], "{b}");
     assert_eq!((cells[2], cells[3]), (0.0, -1.0));
+    // "C^0, not C^1" below 1, "not C^0" above: proven.
+    assert!(rows[1].ends_with(",true"), "{b}");
     // Beyond the range of an f64 the bracket's ends are printed as numbers too.
     // (The class changes at w = 1e399, too far out to bracket to 1e-4 in MAX_BISECTION_STEPS.)
     let mask = "w*1e-399,1,1-w*1e-399";
     let far = cli(&["sweep", "-a", "2", "--mask", mask, "--param", "w=5e398:1e400:3", "--boundaries"], "").unwrap();
     let row = far.lines().nth(1).unwrap_or_default();
-    assert!(row.ends_with(",0,-1") && row.matches("e398,").count() + row.matches("e399,").count() == 2, "{far}");
+    // Just below w = 1e399 the lower bound (1e-12) is within its rounding margin of 0: C^0 is
+    // neither proven nor refuted there, so this is where the proof of C^0 ends, not the class.
+    assert!(row.ends_with(",0,-1,false") && row.matches("e398,").count() + row.matches("e399,").count() == 2, "{far}");
     assert!(!far.contains("inf") && !far.contains("NaN"), "{far}");
     // ... with as many digits as tell them apart (at 17 both read 9.9999999999930661e398).
     let ends: Vec<&str> = row.split(',').take(2).collect();
     assert_ne!(ends[0], ends[1], "{far}");
     // A range halving can finish is halved as it always was: the brackets from before the cap.
     let b = cli(&["sweep", "-a", "2", "--mask", "w,1,1-w", "--param", "w=1/10:10:2", "--boundaries"], "").unwrap();
-    assert_eq!(b.lines().nth(1), Some("0.9999519348144531,1.0000274658203125,0,-1"), "{b}");
+    assert_eq!(b.lines().nth(1), Some("0.9999519348144531,1.0000274658203125,0,-1,true"), "{b}");
 }
 
 #[test]
