@@ -6,8 +6,11 @@ import { beforeAll, describe, expect, it } from 'vitest';
 import { initSync } from '../../../core-rs/pkg/asub.js';
 import { analysisJson, smoothnessAt } from '../../src/core/schemes';
 import { add, rational, rationalText, readRational, sub } from '../../src/design/sweep/rational';
+import { classKind } from '../../src/design/sweep/sweep-class';
+import { classRegions } from '../../src/design/sweep/sweep-plot';
 import { pointOfAnalysis, pointOfSmoothness } from '../../src/design/sweep/sweep-point';
 import { runSweep } from '../../src/design/sweep/sweep-run';
+import { boundaryText } from '../../src/design/sweep/sweep-text';
 
 const root = fileURLToPath(new URL('../../../', import.meta.url));
 beforeAll(() => {
@@ -58,5 +61,45 @@ describe('the sweep over the core', () => {
     );
     expect(p.continuity).toBe(-1);
     expect(p.error).toMatch(/sum/);
+  });
+  it('near w = 0 says where the proof of C^1 ends, not a class boundary; at w* the class boundary is proven', () => {
+    // C^1 for every 0 < w < 0.19273 (Dyn, Gregory and Levin 1987; Hechler, Mößner and Reif 2009), but
+    // as w -> 0+ the bounds bracket 1 and the core proves C^1 only from about 3/5120.
+    const spec = { arity: 2, coefficients: ['-w', '0', '1/2+w', '1', '1/2+w', '0', '-w'], first: -3 };
+    const analyse = (value: string) => pointOfSmoothness(() => smoothnessAt(spec, value, '1/16'));
+    const { points, boundaries } = runSweep(analyse, readRational('0')!, readRational('1/4')!, 21);
+    expect(boundaries.map((b) => [b.below, b.above, b.proven])).toEqual([
+      [0, 1, false],
+      [1, 0, true],
+    ]);
+    const [start, end] = boundaries;
+    expect(start.highX).toBeLessThan(0.001);
+    // The open side: "C^0, not C^2", bounds around 1, the search's whole work used.
+    expect([classKind(start.atLow), start.atLow.notContinuity, start.atLow.workLimited]).toEqual(['open', 2, true]);
+    expect(start.atLow.holderLower!).toBeLessThan(1);
+    expect(start.atLow.holderUpper!).toBeGreaterThan(1);
+    expect(boundaryText(start)).toMatch(/^C¹ proven from \S+; below it, C¹ is neither proven nor refuted \(at /);
+    // Both sides of w* settled: "C^1, not C^2" and "C^0, not C^1".
+    expect([classKind(end.atLow), classKind(end.atHigh), end.atHigh.notContinuity]).toEqual(['settled', 'settled', 1]);
+    const plot = { lo: 0, hi: 0.25, points, boundaries, references: [], current: null, name: 'w' };
+    const kinds = classRegions(plot).map((r) => `${r.continuity} ${r.kind}`);
+    expect(kinds).toEqual(['0 settled', '0 open', '1 settled', '0 settled']);
+  });
+  it('reports both ends of the C^2 range (1/15, 1/9) of the ternary 4-point family as proven', () => {
+    const spec = {
+      arity: 3,
+      coefficients:
+        '-1/18+mu/6, -1/18-mu/6, 0, 7/18-mu/2, 13/18+mu/2, 1, 13/18+mu/2, 7/18-mu/2, 0, -1/18-mu/6, -1/18+mu/6'.split(
+          ', ',
+        ),
+      first: -5,
+    };
+    const analyse = (value: string) => pointOfSmoothness(() => smoothnessAt(spec, value, '1/11'));
+    const { boundaries } = runSweep(analyse, readRational('0')!, readRational('1/6')!, 13);
+    expect(boundaries.map((b) => [b.below, b.above, b.proven])).toEqual([
+      [1, 2, true],
+      [2, 1, true],
+    ]);
+    for (const b of boundaries) expect([classKind(b.atLow), classKind(b.atHigh)]).toEqual(['settled', 'settled']);
   });
 });

@@ -58,6 +58,19 @@ describe('exact parameter values', () => {
   });
 });
 
+/** The facts of a settled class C^0, not C^1, without bounds: the stand-ins start from these. */
+const SETTLED = {
+  holderLower: null,
+  holderUpper: null,
+  sobolev: 1.5,
+  continuity: 0,
+  notContinuity: 1,
+  workLimited: false,
+  stoppedEarly: false,
+  label: 'C⁰, not C¹',
+  error: null,
+};
+
 // A stand-in analyser with known class boundaries: C^1 on (0, w*), C^0 elsewhere, w* = 0.1927292493.
 const W_STAR = 0.1927292493;
 const stepAnalyser =
@@ -67,7 +80,7 @@ const stepAnalyser =
     const [p, q = '1'] = value.split('/');
     const x = Number(p) / Number(q);
     const c = x > 0 && x < W_STAR ? 1 : 0;
-    return { holderLower: 1 + c, holderUpper: 1 + c, sobolev: 1.5, continuity: c, label: `C^${c}`, error: null };
+    return { ...SETTLED, holderLower: 1 + c, holderUpper: 1 + c, continuity: c, notContinuity: c + 1, label: `C^${c}` };
   };
 
 describe('the sweep', () => {
@@ -107,7 +120,7 @@ describe('the bisection of a class boundary', () => {
     const analyse: Analyser = (value) => {
       tried.push(value);
       const c = compare(q(value), q(at)) < 0 ? 1 : 0;
-      return { holderLower: 1, holderUpper: 1, sobolev: 1, continuity: c, label: '', error: null };
+      return { ...SETTLED, holderLower: 1, holderUpper: 1, continuity: c, notContinuity: c + 1 };
     };
     const side = (value: string, continuity: number): SweepPoint => ({ ...analyse(value), value, x: 0, continuity });
     const [below, above] = [side(lo, 1), side(hi, 0)];
@@ -167,12 +180,12 @@ describe('the bisection of a class boundary', () => {
 describe('the finished sweep', () => {
   it('says why values have no analysis, and nothing when every value has one', () => {
     const point = (value: string, error: string | null): SweepPoint => ({
+      ...SETTLED,
       value,
       x: 0,
-      holderLower: null,
-      holderUpper: null,
       sobolev: null,
       continuity: -1,
+      notContinuity: null,
       label: '',
       error,
     });
@@ -208,16 +221,7 @@ const JOB = {
   hi: '1/4',
   count: 3,
 };
-const POINT = {
-  value: '0',
-  x: 0,
-  holderLower: 1,
-  holderUpper: 1,
-  sobolev: 1.5,
-  continuity: 0,
-  label: 'C⁰',
-  error: null,
-};
+const POINT: SweepPoint = { ...SETTLED, value: '0', x: 0, holderLower: 1, holderUpper: 1 };
 
 describe('the sweep protocol', () => {
   it('forwards progress, boundaries and the end of one sweep', () => {
@@ -238,7 +242,17 @@ describe('the sweep protocol', () => {
     expect(w.sent[0]).toMatchObject({ type: 'sweep', ...JOB });
     w.say({ type: 'ready' });
     w.say({ type: 'point', id, point: POINT, done: 1, total: 3 });
-    const boundary = { low: '0', high: '1/10000', lowX: 0, highX: 1e-4, below: 0, above: 1, withinTolerance: true };
+    const ends = { proven: true, atLow: POINT, atHigh: { ...POINT, continuity: 1, notContinuity: 2 } };
+    const boundary = {
+      low: '0',
+      high: '1/10000',
+      lowX: 0,
+      highX: 1e-4,
+      below: 0,
+      above: 1,
+      withinTolerance: true,
+      ...ends,
+    };
     w.say({ type: 'boundary', id, boundary });
     w.say({ type: 'done', id, valuesMs: 4, ms: 5 });
     expect(log).toEqual(['point 1/3', 'boundary 0', 'done']);
@@ -294,24 +308,31 @@ describe('the sweep protocol', () => {
 });
 
 describe('the class regions of the plot', () => {
-  const pt = (x: number, continuity: number) => ({ ...POINT, value: String(x), x, continuity });
+  const pt = (x: number, continuity: number) => ({
+    ...POINT,
+    value: String(x),
+    x,
+    continuity,
+    notContinuity: continuity + 1,
+  });
   it('splits at the located boundaries, else halfway between values, and merges equal classes', () => {
+    const [atLow, atHigh] = [pt(0.1, 0), pt(0.1001, 1)];
     const regions = classRegions({
       lo: 0,
       hi: 1,
       points: [pt(0, 0), pt(0.25, 1), pt(0.5, 1), pt(0.75, 2), pt(1, 2)],
       boundaries: [
         { low: '1/10', high: '1001/10000', lowX: 0.1, highX: 0.1001, below: 0, above: 1, withinTolerance: true },
-      ],
+      ].map((b) => ({ ...b, proven: true, atLow, atHigh })),
       references: [],
       current: null,
       name: 'w',
     });
     expect(regions.map((r) => r.continuity)).toEqual([0, 1, 2]);
-    expect(regions[0]).toEqual({ x0: 0, x1: 0.10005, continuity: 0 });
+    expect(regions[0]).toEqual({ x0: 0, x1: 0.10005, continuity: 0, kind: 'settled' });
     expect(regions[1].x0).toBe(0.10005);
     // No boundary was located between 0.5 and 0.75 here: the edge is halfway.
     expect(regions[1].x1).toBe(0.625);
-    expect(regions[2]).toEqual({ x0: 0.625, x1: 1, continuity: 2 });
+    expect(regions[2]).toEqual({ x0: 0.625, x1: 1, continuity: 2, kind: 'settled' });
   });
 });

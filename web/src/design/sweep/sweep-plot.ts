@@ -1,14 +1,19 @@
 // Draws the smoothness sweep as SVG with D3: the certified Hölder bounds against the parameter (a
 // band where lower and upper differ), the Sobolev estimate (dashed), the parameter ranges of each
-// certified class shaded (C⁰, C¹, C² and up), the located class boundaries, published reference
-// values, and the current value. Rendering only: the points come in computed (sweep-run.ts).
+// settled class shaded (C⁰, C¹, C² and up) and those where the class is open hatched (an open
+// region, "C⁰ proven, C¹ neither proven nor refuted", is not a C⁰ region), the located changes of
+// the certified class (a proven class boundary dashed, one where only a proof ends dotted and grey),
+// published reference values, and the current value. Rendering only: the points come in computed
+// (sweep-run.ts).
 
 import { axisBottom, axisLeft } from 'd3-axis';
 import { scaleLinear } from 'd3-scale';
 import { type Selection, select } from 'd3-selection';
 import { area, line } from 'd3-shape';
 import { SVG_NS } from '../../ui/svg';
+import { type ClassKind, classKind } from './sweep-class';
 import type { SweepBoundary, SweepPoint } from './sweep-run';
+import { boundaryText, regionName } from './sweep-text';
 
 /** A published value to show beside the computed boundaries. */
 export interface SweepReference {
@@ -27,32 +32,79 @@ export interface SweepPlotData {
   readonly name: string;
 }
 
-/** Class shading: none proven, C⁰, C¹, C² and up. */
+/** Shading of a settled class: not C⁰, C⁰, C¹, C² and up. */
 const CLASS_FILL = ['#f3f4f6', '#fef3c7', '#dbeafe', '#dcfce7'];
-const CLASS_NAME = ['not C⁰', 'C⁰', 'C¹', 'C² or more'];
 const classIndex = (continuity: number): number => Math.max(0, Math.min(3, continuity + 1));
+/** An open class is hatched grey on white, a value without analysis plain grey: neither is a class. */
+const OPEN_FILL = 'url(#sweep-open-hatch)';
+const NONE_FILL = '#e5e7eb';
+
+const fillOf = (continuity: number, kind: ClassKind): string =>
+  kind === 'settled' ? CLASS_FILL[classIndex(continuity)] : kind === 'open' ? OPEN_FILL : NONE_FILL;
 
 const MARGIN = { top: 12, right: 10, bottom: 34, left: 36 };
 
-/** The x ranges of constant certified class: split at each located boundary, else between values. */
-export function classRegions(d: SweepPlotData): { x0: number; x1: number; continuity: number }[] {
-  const out: { x0: number; x1: number; continuity: number }[] = [];
-  const pts = d.points;
+/** A range of the parameter with one certified continuity and one kind (settled, open, no analysis). */
+export interface ClassRegion {
+  x0: number;
+  x1: number;
+  readonly continuity: number;
+  readonly kind: ClassKind;
+}
+
+/**
+ * The analysed values in order: the sweep's and the ends of each located boundary (a boundary's
+ * ends tell where a region of one kind stops, as the open end near w = 0 of the 4-point scheme).
+ */
+function samples(d: SweepPlotData): SweepPoint[] {
+  const all = [...d.points, ...d.boundaries.flatMap((b) => [b.atLow, b.atHigh])].sort((a, b) => a.x - b.x);
+  return all.filter((p, i) => i === 0 || p.x !== all[i - 1].x);
+}
+
+/**
+ * Where one region gives way to the next between neighbouring analysed values `a` < `b`: halfway
+ * (at a located boundary, between its ends at most 1e-4 apart), except between a settled value and
+ * an open one (or one without analysis) of the same certified continuity: nothing was analysed
+ * between them, so what is settled ends at the settled value, and the rest is not claimed.
+ */
+function edge(a: SweepPoint, b: SweepPoint): number {
+  const [ka, kb] = [classKind(a), classKind(b)];
+  if (a.continuity === b.continuity && ka !== kb) {
+    if (ka === 'settled') return a.x;
+    if (kb === 'settled') return b.x;
+  }
+  return (a.x + b.x) / 2;
+}
+
+/** The x ranges of constant certified class and kind, split between neighbouring analysed values that differ. */
+export function classRegions(d: SweepPlotData): ClassRegion[] {
+  const out: ClassRegion[] = [];
+  const pts = samples(d);
   for (let i = 0; i < pts.length; i++) {
     const p = pts[i];
-    const prev = pts[i - 1];
-    const next = pts[i + 1];
-    const edge = (a: SweepPoint, b: SweepPoint): number => {
-      const bd = d.boundaries.find((x) => x.lowX >= a.x && x.highX <= b.x);
-      return bd ? (bd.lowX + bd.highX) / 2 : (a.x + b.x) / 2;
-    };
+    const [prev, next] = [pts[i - 1], pts[i + 1]];
     const x0 = prev ? edge(prev, p) : d.lo;
     const x1 = next ? edge(p, next) : d.hi;
+    const kind = classKind(p);
     const last = out[out.length - 1];
-    if (last && last.continuity === p.continuity) last.x1 = x1;
-    else out.push({ x0, x1, continuity: p.continuity });
+    if (last && last.continuity === p.continuity && last.kind === kind) last.x1 = x1;
+    else out.push({ x0, x1, continuity: p.continuity, kind });
   }
   return out;
+}
+
+/** The hatch of an open region, defined once in the plot. */
+function defineHatch(svg: Svg): void {
+  const pattern = svg
+    .append('defs')
+    .append('pattern')
+    .attr('id', 'sweep-open-hatch')
+    .attr('width', 6)
+    .attr('height', 6)
+    .attr('patternUnits', 'userSpaceOnUse')
+    .attr('patternTransform', 'rotate(45)');
+  pattern.append('rect').attr('width', 6).attr('height', 6).attr('fill', '#ffffff');
+  pattern.append('line').attr('y2', 6).attr('stroke', '#d1d5db').attr('stroke-width', 3);
 }
 
 type Scale = ReturnType<typeof scaleLinear<number, number>>;
@@ -85,21 +137,22 @@ function vertical<E extends SVGElement>(parent: Selection<E, unknown, null, unde
 }
 
 function drawRegions(svg: Svg, d: SweepPlotData, f: Frame): void {
+  defineHatch(svg);
   const g = svg.append('g').attr('class', 'sweep-regions');
   for (const r of classRegions(d)) {
-    const k = classIndex(r.continuity);
     g.append('rect')
       .attr('data-testid', 'sweep-region')
       .attr('data-continuity', r.continuity)
+      .attr('data-kind', r.kind)
       .attr('data-from', r.x0)
       .attr('data-to', r.x1)
       .attr('x', f.x(r.x0))
       .attr('width', Math.max(0, f.x(r.x1) - f.x(r.x0)))
       .attr('y', f.top)
       .attr('height', f.bottom - f.top)
-      .attr('fill', CLASS_FILL[k])
+      .attr('fill', fillOf(r.continuity, r.kind))
       .append('title')
-      .text(`${CLASS_NAME[k]} for ${d.name} in [${r.x0.toPrecision(6)}, ${r.x1.toPrecision(6)}]`);
+      .text(`${regionName(r.continuity, r.kind)} for ${d.name} in [${r.x0.toPrecision(6)}, ${r.x1.toPrecision(6)}]`);
   }
   // Integer exponents: the thresholds between the classes.
   for (const k of [1, 2, 3]) {
@@ -140,12 +193,13 @@ function drawCurves(svg: Svg, d: SweepPlotData, f: Frame): void {
 function drawMarks(svg: Svg, d: SweepPlotData, f: Frame): void {
   for (const b of d.boundaries) {
     vertical(svg, f, (b.lowX + b.highX) / 2)
-      .attr('class', 'sweep-boundary')
+      .attr('class', b.proven ? 'sweep-boundary' : 'sweep-boundary sweep-boundary-open')
       .attr('data-testid', 'sweep-boundary')
       .attr('data-low', b.low)
       .attr('data-high', b.high)
+      .attr('data-proven', String(b.proven))
       .append('title')
-      .text(`C^${b.below} | C^${b.above} between ${b.low} and ${b.high}`);
+      .text(boundaryText(b));
   }
   d.references.forEach((r, i) => {
     const g = svg.append('g').attr('class', 'sweep-reference').attr('data-testid', 'sweep-reference');

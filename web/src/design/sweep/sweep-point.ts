@@ -11,8 +11,11 @@ interface SmoothnessRow {
   readonly holder_upper: number | null;
   readonly sobolev: number | null;
   readonly continuity: number | null;
+  readonly not_continuity?: number | null;
   readonly class: string | null;
   readonly error: string | null;
+  readonly work_limited?: boolean;
+  readonly stopped_early?: boolean;
 }
 
 /** The row as a point; when the core refused (`read` threw), the point carries the message. */
@@ -24,6 +27,11 @@ function pointOf(read: () => SmoothnessRow): PointData {
       holderUpper: r.holder_upper,
       sobolev: r.sobolev,
       continuity: typeof r.continuity === 'number' ? r.continuity : -1,
+      // A mask without a sum rule does not converge: not even C^0 (as the core's sweep row says).
+      notContinuity:
+        typeof r.not_continuity === 'number' ? r.not_continuity : r.class === 'does not converge' ? 0 : null,
+      workLimited: r.work_limited === true,
+      stoppedEarly: r.stopped_early === true,
       label: classText(r.class ?? 'not determined'),
       error: r.error,
     };
@@ -34,6 +42,9 @@ function pointOf(read: () => SmoothnessRow): PointData {
       holderUpper: null,
       sobolev: null,
       continuity: -1,
+      notContinuity: null,
+      workLimited: false,
+      stoppedEarly: false,
       label: 'no analysis',
       error: message,
     };
@@ -49,6 +60,7 @@ export function pointOfAnalysis(json: () => string): PointData {
     const a = readAnalysis(json());
     const h = a.holder;
     const row = { holder_lower: h?.lower ?? null, holder_upper: h?.upper ?? null, sobolev: a.sobolev };
-    return { ...row, continuity: a.continuity, class: a.class, error: a.smoothness_error };
+    const facts = { not_continuity: a.not_continuity, work_limited: a.work_limited, stopped_early: a.stopped_early };
+    return { ...row, ...facts, continuity: a.continuity, class: a.class, error: a.smoothness_error };
   });
 }

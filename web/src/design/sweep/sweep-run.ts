@@ -3,6 +3,8 @@
 // neighbours bisected (exactly) until the interval holding it is at most 1e-4 wide, or 64 values
 // were analysed (as the core's `boundaries` does: a range too wide for halving to finish in the
 // steps left is split by magnitude until it is not). Runs in the sweep worker; a test gives it a stand-in analyser.
+// Each boundary keeps the analyses at its two ends, and says whether the class itself changes there or
+// only what the analysis can prove (sweep-class.ts).
 
 import { formatCount } from '../../ui/format';
 import {
@@ -17,6 +19,7 @@ import {
   sub,
   toNumber,
 } from './rational';
+import { classChangeProven } from './sweep-class';
 
 /** Most values of one sweep, and fewest. */
 export const MAX_SWEEP_COUNT = 10_000;
@@ -41,13 +44,25 @@ export interface SweepPoint {
   readonly sobolev: number | null;
   /** Largest m with C^m certified; -1 when not even continuity is. */
   readonly continuity: number;
+  /**
+   * Smallest j with "not C^j" certified (0 for a mask that does not converge), or null. The class
+   * is settled when j = continuity + 1; otherwise C^(continuity+1) is neither proven nor refuted.
+   */
+  readonly notContinuity: number | null;
+  /** Whether the bounds' search used its whole fixed work, leaving them apart (more time would not help). */
+  readonly workLimited: boolean;
+  /** Whether the analysis ran out of time (the bounds hold, but are not tight). */
+  readonly stoppedEarly: boolean;
   /** The class in words, as the analysis panel shows it. */
   readonly label: string;
   /** Why there is no analysis at this value (the core's message), or null. */
   readonly error: string | null;
 }
 
-/** A change of the certified class inside [low, high] (exact ends, high - low <= 1e-4 unless withinTolerance says). */
+/**
+ * A change of the certified class inside [low, high] (exact ends, high - low <= 1e-4 unless
+ * withinTolerance says): of the class itself when `proven`, else only of what the analysis proves.
+ */
 export interface SweepBoundary {
   readonly low: string;
   readonly high: string;
@@ -58,6 +73,14 @@ export interface SweepBoundary {
   readonly above: number;
   /** Whether high - low is at most 1e-4 (false when MAX_BISECTION_STEPS ran out first). */
   readonly withinTolerance: boolean;
+  /**
+   * Whether the class itself changes: C^m (m = max(below, above)) is proven on one side and
+   * refuted on the other. False where the other side leaves C^m open (classChangeProven).
+   */
+  readonly proven: boolean;
+  /** The analyses at `low` and at `high`. */
+  readonly atLow: SweepPoint;
+  readonly atHigh: SweepPoint;
 }
 
 /** What the analyser does at one exact value (the text is what the core reads). */
@@ -77,25 +100,28 @@ function pointAt(analyse: Analyser, v: Rational): SweepPoint {
 
 /** The class change between `lo` and `hi` (neighbours with different continuity), bisected. */
 export function locateBoundary(analyse: Analyser, lo: SweepPoint, hi: SweepPoint, loV: Rational, hiV: Rational) {
-  let [a, b, ca, cb] = [loV, hiV, lo.continuity, hi.continuity];
+  let [a, b, pa, pb] = [loV, hiV, lo, hi];
   for (let step = 0; step < MAX_BISECTION_STEPS && compare(sub(b, a), BOUNDARY_WIDTH) > 0; step++) {
     // Halving while it can still reach 1e-4 in the steps left (every such range is bisected as
     // before the cap), by magnitude beyond.
     const reach = scale(BOUNDARY_WIDTH, 1n << BigInt(MAX_BISECTION_STEPS - step), 1n);
     const mid = compare(sub(b, a), reach) <= 0 ? scale(add(a, b), 1n, 2n) : bisectionPoint(a, b);
-    const c = pointAt(analyse, mid).continuity;
+    const p = pointAt(analyse, mid);
     // Keep the half whose ends still differ (the side of `a` first: the lowest change is found).
-    if (c !== ca) [b, cb] = [mid, c];
-    else [a, ca] = [mid, c];
+    if (p.continuity !== pa.continuity) [b, pb] = [mid, p];
+    else [a, pa] = [mid, p];
   }
   const boundary: SweepBoundary = {
     low: rationalText(a),
     high: rationalText(b),
     lowX: toNumber(a),
     highX: toNumber(b),
-    below: ca,
-    above: cb,
+    below: pa.continuity,
+    above: pb.continuity,
     withinTolerance: compare(sub(b, a), BOUNDARY_WIDTH) <= 0,
+    proven: classChangeProven(pa, pb),
+    atLow: pa,
+    atHigh: pb,
   };
   return boundary;
 }

@@ -11,21 +11,14 @@ import type { ParameterRange } from '../parameter-range';
 import { readRational, toNumber } from './rational';
 import { createSweepClient, type SweepClient } from './sweep-client';
 import { type SweepPlotData, type SweepReference, sweepPlotSvg } from './sweep-plot';
-import { MAX_BISECTION_STEPS, type SweepBoundary, type SweepPoint, sweepProblem } from './sweep-run';
+import { type SweepBoundary, type SweepPoint, sweepProblem } from './sweep-run';
+import { boundaryCount, boundaryText } from './sweep-text';
 
 const PLOT_WIDTH = 320;
 const PLOT_HEIGHT = 220;
 
 /** A value picked on the plot, as short exact text: 5 significant digits. */
 export const pickedValue = (x: number): string => String(Number(x.toPrecision(5)));
-
-const classWord = (c: number): string => (c < 0 ? 'not C⁰' : `C${'⁰¹²³⁴⁵⁶⁷⁸⁹'[Math.min(c, 9)]}`);
-
-/** A located boundary in words: the classes on either side and the exact interval. */
-const boundaryText = (b: SweepBoundary): string =>
-  `${classWord(b.below)} | ${classWord(b.above)} between ${b.low} and ${b.high} ` +
-  `(${b.lowX.toFixed(5)}…${b.highX.toFixed(5)})` +
-  (b.withinTolerance ? '' : ` (not narrowed to 1e-4: ${MAX_BISECTION_STEPS} values analysed)`);
 
 /**
  * What the status line adds when values had no analysis: with every value refused the plot is
@@ -165,9 +158,8 @@ export class SweepSection {
           this.el.dataset.valuesMs = valuesMs.toFixed(1);
           this.el.dataset.totalMs = ms.toFixed(1);
           const secs = (x: number): string => (x / 1000).toFixed(2);
-          const b = this.boundaries.length;
           this.finish(
-            `${count} values in ${secs(valuesMs)} s; ${b} class boundaries located, ${secs(ms)} s in all.` +
+            `${count} values in ${secs(valuesMs)} s; ${boundaryCount(this.boundaries)}, ${secs(ms)} s in all.` +
               refusedNote(this.points),
           );
         },
@@ -215,6 +207,8 @@ export class SweepSection {
         h('li', {
           'data-low': b.low,
           'data-high': b.high,
+          'data-proven': String(b.proven),
+          class: b.proven ? undefined : 'sweep-boundary-open',
           text: boundaryText(b),
         }),
       ),
