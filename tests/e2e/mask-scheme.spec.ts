@@ -308,23 +308,55 @@ const regions = (page: Page) =>
       ]),
     );
 
+/** Each region's certified continuity and kind: "1 settled", "0 open" (C^1 neither proven nor refuted). */
+const regionKinds = (page: Page) =>
+  page
+    .getByTestId('sweep-region')
+    .evaluateAll((els) => els.map((e) => `${e.getAttribute('data-continuity')} ${e.getAttribute('data-kind')}`));
+
+/** Each located change of the certified class: its bracket and whether the class itself changes there. */
+const boundaryMarks = (page: Page) =>
+  page.getByTestId('sweep-boundary').evaluateAll((els) =>
+    els.map((e) => ({
+      low: e.getAttribute('data-low') ?? '',
+      high: e.getAttribute('data-high') ?? '',
+      proven: e.getAttribute('data-proven'),
+    })),
+  );
+
 test('the sweep of the 4-point scheme shows its C^1 range and the published bound 0.19273', async ({ page }) => {
   const errors = watch(page);
   await page.goto(`./?view=2d&${SQUARE}&${TENSION}&src=mask&pv=1/16`);
   await runSweep(page, 21);
   await expect(page.getByTestId('sweep-progress')).toHaveAttribute('value', '21');
-  const boundaries = await page
-    .getByTestId('sweep-boundary')
-    .evaluateAll((els) => els.map((e) => [e.getAttribute('data-low'), e.getAttribute('data-high')]));
-  // The upper end of C^1, located to 1e-4, holds w* = 0.1927292...
-  const upper = boundaries.map(([lo, hi]) => [fraction(lo!), fraction(hi!)]).find(([lo]) => lo > 0.1);
+  const boundaries = await boundaryMarks(page);
+  // The upper end of C^1, located to 1e-4, holds w* = 0.1927292... and is proven on both sides.
+  const upper = boundaries.find((b) => fraction(b.low) > 0.1);
   expect(upper).toBeDefined();
-  expect(upper![0]).toBeLessThan(0.19273);
-  expect(upper![1]).toBeGreaterThan(0.19272);
-  expect(upper![1] - upper![0]).toBeLessThanOrEqual(1e-4);
+  expect(fraction(upper!.low)).toBeLessThan(0.19273);
+  expect(fraction(upper!.high)).toBeGreaterThan(0.19272);
+  expect(fraction(upper!.high) - fraction(upper!.low)).toBeLessThanOrEqual(1e-4);
+  expect(upper!.proven).toBe('true');
+  // Near 0 only the proof of C^1 starts (the scheme is C^1 for every 0 < w < w*): not a class boundary.
+  const start = boundaries.find((b) => fraction(b.high) < 0.01);
+  expect(start?.proven).toBe('false');
+  const items = page.getByTestId('sweep-boundaries').locator('li');
+  await expect(items).toHaveCount(2);
+  await expect(items.and(page.locator('[data-proven="false"]'))).toHaveText(
+    new RegExp(
+      `^C¹ proven from ${start!.high}; below it, C¹ is neither proven nor refuted \\(at ${start!.low}: Hölder`,
+    ),
+  );
+  await expect(items.and(page.locator('[data-proven="true"]'))).toHaveText(/^C¹ \| C⁰ between /);
+  await expect(page.getByTestId('sweep-status')).toContainText(
+    '1 proven class boundary, 1 where only what the analysis proves',
+  );
   const c1 = (await regions(page)).filter(([c]) => c === 1);
   expect(c1.length).toBeGreaterThan(0);
   expect(Math.max(...c1.map(([, , to]) => to))).toBeCloseTo(0.19273, 3);
+  // The values between 0 (the hat function, C^0, not C^1, as every w < 0 here) and that proof are
+  // shaded open, not C^0.
+  expect(await regionKinds(page)).toEqual(['0 settled', '0 open', '1 settled', '0 settled']);
   await expect(page.getByTestId('sweep-reference')).toHaveCount(2);
   await expect(page.getByTestId('sweep-reference').nth(1)).toHaveAttribute('data-x', '0.19273');
   // A click on the plot sets the parameter.
@@ -343,6 +375,10 @@ test('the sweep of the ternary 4-point family shows the C^2 range (1/15, 1/9)', 
   expect(c2.length).toBe(1);
   expect(c2[0][1]).toBeCloseTo(1 / 15, 3);
   expect(c2[0][2]).toBeCloseTo(1 / 9, 3);
+  // Both ends are proven class boundaries ("C^1, not C^2" beside "C^2, not C^3"), every region settled.
+  expect((await boundaryMarks(page)).map((b) => b.proven)).toEqual(['true', 'true']);
+  expect(await regionKinds(page)).toEqual(['1 settled', '2 settled', '1 settled']);
+  await expect(page.getByTestId('sweep-boundaries').locator('li').first()).toHaveText(/^C¹ \| C² between /);
   expect(errors).toEqual([]);
 });
 
