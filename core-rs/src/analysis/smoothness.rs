@@ -240,6 +240,7 @@ mod tests {
     use crate::rational::parse_rational;
     use crate::Scheme;
     use num_rational::BigRational;
+    use num_traits::Zero;
 
     fn family(n: u32, a: u32) -> Mask {
         Mask::from_scheme(&Scheme::new(n, a).unwrap())
@@ -285,6 +286,38 @@ mod tests {
         assert!((rate - sob).abs() < 0.02, "{rate} vs {sob}");
         assert_eq!(s.class(), "C^1, not C^2");
         assert!(s.stable);
+    }
+
+    #[test]
+    fn the_four_point_scheme_with_a_tiny_tension_is_nearly_lipschitz() {
+        // p = (-w, 0, 1/2 + w, 1, 1/2 + w, 0, -w): C^1 for 0 < w < 1/8 (Dyn, Gregory and Levin
+        // 1987) with exponent -log2 rho(T_0) = 1 + 4 w / ln 2 + O(w^2) -> 1 as w -> 0. The orbit
+        // basis of the restriction had condition number ~ 1 / w: for w = 1e-6 .. 1e-100 the
+        // bounds were [0.9899, 1 + 5.8 w] (work-limited), for 1e-300 the ellipsoid's Gram matrix
+        // overflowed and the lower bound was -330.
+        let four_point = |w: &str| {
+            let coefficients = [format!("-{w}"), "0".into(), format!("1/2+{w}"), "1".into()];
+            let half: Vec<BigRational> = coefficients
+                .iter()
+                .map(|c| c.split('+').map(|t| parse_rational(t).unwrap()).fold(BigRational::zero(), |s, t| s + t))
+                .collect();
+            let mut p = half.clone();
+            p.extend(half.into_iter().rev().skip(1));
+            smoothness(&Mask::new(2, -3, p).unwrap()).unwrap()
+        };
+        let mut lower_at_1e100 = f64::NAN;
+        for (w, exponent) in [("1e-6", 1.0 + 4e-6 / std::f64::consts::LN_2), ("1e-100", 1.0), ("1e-300", 1.0)] {
+            let s = four_point(w);
+            let h = &s.holder;
+            assert!(h.lower <= exponent + 1e-9 && exponent - 1e-9 <= h.upper, "{w}: {s:?}");
+            assert!(h.lower > 1.0 - 2e-12 && h.tightness() < 1e-6, "{w}: {s:?}");
+            assert!(!s.jsr.work_limited && !s.stopped_early, "{w}: {s:?}");
+            match w {
+                "1e-6" => assert_eq!(s.class(), "C^1, not C^2"),
+                "1e-100" => lower_at_1e100 = h.lower,
+                _ => assert!(h.lower >= lower_at_1e100 - 1e-12 && h.upper >= lower_at_1e100, "{s:?}"),
+            }
+        }
     }
 
     #[test]

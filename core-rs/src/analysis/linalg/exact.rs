@@ -29,15 +29,6 @@ impl RatMat {
         m
     }
 
-    /// The `n x n` identity.
-    pub fn identity(n: usize) -> RatMat {
-        let mut m = RatMat::zeros(n);
-        for i in 0..n {
-            m.a[i * n + i] = BigRational::one();
-        }
-        m
-    }
-
     /// Side length.
     pub fn dim(&self) -> usize {
         self.n
