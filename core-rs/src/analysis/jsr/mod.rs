@@ -44,7 +44,7 @@ use ellipsoid::ellipsoid_similarity;
 use num_bigint::BigInt;
 use num_rational::BigRational;
 use num_traits::{One, Signed, Zero};
-use products::{enumerate_products, Scored};
+use products::{enumerate_products, norm_rate, Scored};
 
 /// Relative margin taken off a floating-point spectral radius that could not be certified
 /// exactly (complex or multiple dominant eigenvalue).
@@ -172,23 +172,29 @@ fn search(
     let ellipsoid = budget.deadline.share(0.4);
     let similar = ellipsoid_similarity(mats, floats, best.0, &ellipsoid);
     let mut in_time = similar.is_some() || !ellipsoid.passed();
-    let mut transformed = match (similar, containing) {
-        (Some(similar), _) => similar,
-        // Out of time: the products' norms in the original coordinates bound the radius better
-        // than those in an ill-conditioned basis, and every word names the same letters.
-        (None, Some(wider)) if !in_time => wider.iter().map(RatMat::to_f64).collect(),
-        (None, _) => floats.to_vec(),
-    };
     // Scale by a power of two near the radius (exact) so that long products neither underflow
     // nor overflow.
     let scale = if best.0 > 0.0 && best.0.is_finite() { 2f64.powi(best.0.log2().round() as i32) } else { 1.0 };
-    for t in &mut transformed {
-        t.scale(1.0 / scale);
-    }
+    let scaled = |set: &[Mat]| -> Vec<Mat> {
+        set.iter()
+            .map(|t| {
+                let mut t = t.clone();
+                t.scale(1.0 / scale);
+                t
+            })
+            .collect()
+    };
+    let mut flops_left = budget.flops;
+    let transformed = match (similar, containing) {
+        (Some(similar), _) => nearer_extremal(scaled(&similar), scaled(floats), &mut flops_left, &ellipsoid),
+        // Out of time: the products' norms in the original coordinates bound the radius better
+        // than those in an ill-conditioned basis, and every word names the same letters.
+        (None, Some(wider)) if !in_time => scaled(&wider.iter().map(RatMat::to_f64).collect::<Vec<_>>()),
+        (None, _) => scaled(floats),
+    };
     best.0 /= scale;
     let deadline = budget.deadline.share(0.9);
     let mut nodes = 0u64;
-    let mut flops_left = budget.flops;
     let mut upper = f64::INFINITY;
     let mut depth_used = 0;
     for delta in [1e-2, 1e-3, 1e-4, 1e-5, 1e-6, 1e-8, 1e-10] {
@@ -210,6 +216,33 @@ fn search(
     upper *= scale * (1.0 + f64::EPSILON);
     (best, upper, depth_used, nodes, in_time)
 }
+
+/// Of the ellipsoid's coordinates and the given ones, the set whose maximum-row-sum norm is
+/// nearer extremal: the one with the smaller `max_{|w| = L} ||A_w||_inf^{1/|w|}` (the bound a
+/// branch and bound of depth `L` without cuts proves), `L <= 8` the longest length with
+/// `m^L <=` [`CHOICE_WORDS`] (at least 1); the ellipsoid's set on a tie, or when `deadline`
+/// passes or the flops run out first. The ellipsoid makes the 2-norm nearly extremal, but the
+/// branch and bound measures the maximum row sum, which can exceed it by `sqrt(d)`: where the
+/// given coordinates are already good (the restriction's dominant basis often is, long masks
+/// most of all) the similarity makes the search longer. Either set is exactly similar to the
+/// exact matrices, so the bound holds with both; the products' multiply-adds are taken from
+/// `flops`, the branch and bound's budget.
+fn nearer_extremal(similar: Vec<Mat>, given: Vec<Mat>, flops: &mut u64, deadline: &Deadline) -> Vec<Mat> {
+    let m = similar.len();
+    let mut len = 1;
+    while len < 8 && m.saturating_pow(len as u32 + 1) <= CHOICE_WORDS {
+        len += 1;
+    }
+    let rate_similar = norm_rate(&similar, len, flops, deadline);
+    let rate_given = norm_rate(&given, len, flops, deadline);
+    match (rate_similar, rate_given) {
+        (Some(s), Some(g)) if g < s => given,
+        _ => similar,
+    }
+}
+
+/// Most words scored by [`nearer_extremal`] per set of matrices.
+const CHOICE_WORDS: usize = 64;
 
 /// One-dimensional matrices commute: the joint spectral radius is `max |a_i|`, exactly.
 fn scalar_bounds(mats: &[RatMat], base: Option<u32>) -> JsrBounds {
@@ -284,6 +317,22 @@ mod tests {
         assert!(r.lower <= golden && golden <= r.upper, "{r:?}");
         assert!((r.lower - golden).abs() < 1e-9, "{r:?}");
         assert!(r.upper - r.lower < 0.05, "{r:?}");
+    }
+
+    #[test]
+    fn the_search_keeps_the_coordinates_nearer_extremal() {
+        // diag(1/2, 1/4) has maximum row sum 1/2, its radius; similar to it by [[1, 8], [0, 1]],
+        // [[1/2, -2], [0, 1/4]] has 5/2 (its square 3/2 over two factors): the first is kept,
+        // whichever side it is on; on a tie the ellipsoid's.
+        let good = vec![Mat::from_rows(2, vec![0.5, 0.0, 0.0, 0.25])];
+        let bad = vec![Mat::from_rows(2, vec![0.5, -2.0, 0.0, 0.25])];
+        let never = Deadline::never();
+        let mut flops = 1_000;
+        assert_eq!(nearer_extremal(bad.clone(), good.clone(), &mut flops, &never), good);
+        assert_eq!(nearer_extremal(good.clone(), bad.clone(), &mut flops, &never), good);
+        assert_eq!(nearer_extremal(bad.clone(), bad.clone(), &mut flops, &never), bad);
+        // Without flops for the products, the ellipsoid's, as before the choice.
+        assert_eq!(nearer_extremal(bad.clone(), good, &mut 0, &never), bad);
     }
 
     #[test]

@@ -72,6 +72,44 @@ pub(super) fn enumerate_products(mats: &[Mat], words: usize, deadline: &Deadline
     (best, dominant)
 }
 
+/// `max_{|w| = len} ||fl(A_w)||_inf^{1/len}` over every word of length `len` (a floating-point
+/// estimate, to compare coordinates, not a bound), taking its multiply-adds from `flops`; `None`
+/// when `flops` runs out or `deadline` passes first.
+pub(super) fn norm_rate(mats: &[Mat], len: usize, flops: &mut u64, deadline: &Deadline) -> Option<f64> {
+    let m = mats.len();
+    let d = mats[0].dim();
+    let cost = (d * d * d) as u64;
+    let mut products: Vec<Mat> = (0..len).map(|_| Mat::zeros(d)).collect();
+    let mut next: Vec<usize> = vec![0];
+    let mut worst = 0.0f64;
+    let mut clock = Every::per_flops(2 * d * d * d);
+    while let Some(top) = next.last_mut() {
+        let letter = *top;
+        if letter >= m {
+            next.pop();
+            continue;
+        }
+        if *flops < cost || clock.passed(deadline) {
+            return None;
+        }
+        *top += 1;
+        let l = next.len() - 1;
+        if l == 0 {
+            products[0] = mats[letter].clone();
+        } else {
+            *flops -= cost;
+            let (head, tail) = products.split_at_mut(l);
+            head[l - 1].mul_into(&mats[letter], &mut tail[0]);
+        }
+        if l + 1 < len {
+            next.push(0);
+        } else {
+            worst = worst.max(products[l].norm_inf());
+        }
+    }
+    Some(worst.powf(1.0 / len as f64))
+}
+
 /// Whether `w` is a Lyndon word: strictly smaller than its other rotations, so aperiodic. The
 /// spectral radius of a product depends on its word only up to rotation, and
 /// `rho(A_u^k)^{1/(k|u|)} = rho(A_u)^{1/|u|}`, so Lyndon words are the only ones to score.
@@ -91,6 +129,21 @@ pub(super) fn is_lyndon(w: &[usize]) -> bool {
 #[cfg(test)]
 mod tests {
     use super::*;
+
+    #[test]
+    fn the_norm_rate_is_the_largest_product_norm_of_its_length() {
+        // A = [[1/2, 1], [0, 1/4]], B = diag(1/2, 1/2): of AA = [[1/4, 3/4], [0, 1/16]], AB, BA
+        // (both [[1/4, 1/2], [0, 1/8]]) and BB = diag(1/4, 1/4), AA has the largest row sum, 1.
+        let a = Mat::from_rows(2, vec![0.5, 1.0, 0.0, 0.25]);
+        let b = Mat::from_rows(2, vec![0.5, 0.0, 0.0, 0.5]);
+        let mut flops = 1000;
+        assert_eq!(norm_rate(&[a.clone(), b.clone()], 2, &mut flops, &Deadline::never()), Some(1.0));
+        assert_eq!(flops, 1000 - 4 * 8, "one 2 x 2 product per word of length 2");
+        // Length 1: the row sums of A, 3/2.
+        assert_eq!(norm_rate(&[a.clone(), b.clone()], 1, &mut flops, &Deadline::never()), Some(1.5));
+        // Out of flops: no estimate.
+        assert_eq!(norm_rate(&[a, b], 2, &mut 20, &Deadline::never()), None);
+    }
 
     #[test]
     fn necklaces() {
