@@ -158,17 +158,19 @@ fn sweep_prints_one_csv_line_per_value() {
 }
 
 #[test]
-fn a_limit_of_what_is_proven_is_not_a_proven_boundary() {
+fn the_four_point_scheme_is_c1_right_from_w_0() {
     // The 4-point scheme is C^1 for every 0 < w < 0.19273 (Dyn, Gregory and Levin 1987; Hechler,
-    // Mößner and Reif 2009), but near w = 0 the bounds bracket 1 and C^1 is proven only from
-    // about 3/5120: the change found there is of what is proven, not of the class.
+    // Mößner and Reif 2009) and only C^0 at w = 0 (linear interpolation): both changes are proven,
+    // the first within the first bisection steps above 0. (Restricted in the orbit basis, the
+    // difference scheme's bounds bracketed 1 below w of about 3/5120, and a change of what was
+    // proven stood there: see sweep_rows_say_whether_a_boundary_is_proven for such a change.)
     let tension = "-w, 0, 1/2+w, 1, 1/2+w, 0, -w";
     let b = cli(&["sweep", "--arity", "2", "--mask", tension, "--param", "w=0:1/4:21", "--boundaries"], "").unwrap();
     let rows: Vec<&str> = b.lines().collect();
     assert_eq!(rows.len(), 3, "{b}");
-    assert!(rows[1].ends_with(",0,1,false") && rows[2].ends_with(",1,0,true"), "{b}");
+    assert!(rows[1].ends_with(",0,1,true") && rows[2].ends_with(",1,0,true"), "{b}");
     let cells: Vec<f64> = rows[1].split(',').take(2).map(|x| x.parse().unwrap()).collect();
-    assert!(cells[0] > 0.0 && cells[1] < 0.001, "{b}");
+    assert!(cells[0] == 0.0 && cells[1] < 1e-4, "{b}");
 }
 
 #[test]
