@@ -21,6 +21,13 @@ const ALLOWED = /[0-9A-Za-z_.+\-*/^()\u2212 ]/;
 export type { Read };
 
 const quoted = (s: string): string => JSON.stringify(s.length > 24 ? `${s.slice(0, 24)}…` : s);
+/** A whole number as written (digits and a sign only), cut to 24 characters. */
+const whole = (s: string): string => (s.length > 24 ? `${s.slice(0, 24)}…` : s);
+/** The size of a whole number's text: its value when it has at most 7 digits, else Infinity. */
+const magnitude = (s: string): number => {
+  const digits = s.replace(/^[+-]/, '').replace(/^0+(?=\d)/, '');
+  return digits.length > 7 ? Number.POSITIVE_INFINITY : Number(digits);
+};
 
 /** One coefficient's text, or why it is not one (the character is named, counted from 1). */
 export function checkCoefficient(t: string): string | null {
@@ -91,12 +98,15 @@ export function readCoefficients(text: string): Read<string[]> {
   return { ok: true, value: tokens.map((t) => t.replace(/^\+/, '').replace(/\s+/g, '')) };
 }
 
+// A whole number too long for its range (`99999999999`) is whole all the same: it is refused as out
+// of range, not as "not a whole number" (which sent a reader looking for a typo that was not there).
+
 export function readArity(text: string): Read<number> {
   const t = text.trim();
-  if (!/^\d{1,7}$/.test(t)) return { ok: false, why: `the arity ${quoted(t)} is not a whole number` };
-  const a = Number(t);
+  if (!/^\d+$/.test(t)) return { ok: false, why: `the arity ${quoted(t)} is not a whole number` };
+  const a = magnitude(t);
   if (a < MIN_ARITY || a > MAX_ARITY)
-    return { ok: false, why: `the arity must be from ${MIN_ARITY} to ${MAX_ARITY}, not ${a}` };
+    return { ok: false, why: `the arity must be from ${MIN_ARITY} to ${MAX_ARITY}, not ${whole(t)}` };
   return { ok: true, value: a };
 }
 
@@ -104,8 +114,12 @@ export function readArity(text: string): Read<number> {
 export function readFirst(text: string): Read<number | null> {
   const t = text.trim();
   if (t === '') return { ok: true, value: null };
-  if (!/^[+-]?\d{1,7}$/.test(t)) return { ok: false, why: `the first index ${quoted(t)} is not a whole number` };
+  if (!/^[+-]?\d+$/.test(t)) return { ok: false, why: `the first index ${quoted(t)} is not a whole number` };
+  if (magnitude(t) > MAX_FIRST)
+    return {
+      ok: false,
+      why: `the first index ${whole(t)} is outside the range allowed, -${MAX_FIRST} to ${MAX_FIRST}`,
+    };
   const k = Number(t);
-  if (Math.abs(k) > MAX_FIRST) return { ok: false, why: `the first index must be within ±${MAX_FIRST}` };
   return { ok: true, value: k === 0 ? 0 : k };
 }

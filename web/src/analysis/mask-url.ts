@@ -4,43 +4,66 @@
 //   ua      2                          its arity (default: the scheme's `a`)
 //   uf      -3                         its first index (default: centred)
 //
-// Written only when a mask was typed; a hostile value never throws.
+// Written only when a mask was typed; a hostile value never throws. A bad `ua` or `uf` costs only
+// that field (its default is used, and the notice says so): the coefficients stay in the editor, to
+// be corrected, as the README promises of a refused mask. Bad coefficients drop the mask.
 
 import type { ScalingSlice, UserMaskSpec } from '../state/scaling';
-import { MAX_ARITY, MIN_ARITY, type SchemeSlice } from '../state/scheme';
-import { type Draft, type Read, show, take, type UrlCodec } from '../state/url-values';
-import { checkCoefficient, MAX_COEFFICIENTS, readFirst } from './mask-input';
+import type { SchemeSlice } from '../state/scheme';
+import type { Draft, Read, UrlCodec } from '../state/url-values';
+import { checkCoefficient, MAX_COEFFICIENTS, readArity, readFirst } from './mask-input';
 
-const quoted = (s: string): string => show(s, 24);
+/** The link's mask, and one line per field that fell back to its default (`ua: ...; using a = 3`). */
+export interface LinkMask {
+  readonly mask: Read<UserMaskSpec>;
+  readonly fallbacks: readonly string[];
+}
 
-/** The editor's mask from `um` (required), `ua` and `uf` (optional; undefined when absent). */
+/** The mask of `um` (required) with `ua` and `uf` (optional; undefined when absent), field by field. */
+export function readLinkMask(
+  um: string,
+  ua: string | undefined,
+  uf: string | undefined,
+  fallbackArity: number,
+): LinkMask {
+  // A hand-written link's `+` arrives as a space (form encoding); the app writes it as %2B.
+  const tokens = um.split(',').map((t) => t.trim().replace(/ +/g, '+'));
+  const refused = (why: string): LinkMask => ({ mask: { ok: false, why }, fallbacks: [] });
+  if (tokens.length > MAX_COEFFICIENTS) return refused(`more than ${MAX_COEFFICIENTS} coefficients`);
+  for (let i = 0; i < tokens.length; i++) {
+    const why = checkCoefficient(tokens[i]);
+    if (why) return refused(`coefficient ${i + 1}: ${why}`);
+  }
+  const fallbacks: string[] = [];
+  let arity = fallbackArity;
+  if (ua !== undefined) {
+    const a = readArity(ua);
+    if (a.ok) arity = a.value;
+    else fallbacks.push(`ua: ${a.why}; using a = ${fallbackArity}`);
+  }
+  let first: number | null = null;
+  if (uf !== undefined) {
+    const f = readFirst(uf);
+    if (f.ok) first = f.value;
+    else fallbacks.push(`uf: ${f.why}; using the default (centred)`);
+  }
+  const coefficients = tokens.map((t) => t.replace(/^\+/, ''));
+  return { mask: { ok: true, value: { arity, coefficients, first } }, fallbacks };
+}
+
+/**
+ * The editor's mask from `um` (required), `ua` and `uf` (optional; undefined when absent), all or
+ * nothing: refused when any field is bad (the codec reads with `readLinkMask`, which keeps the rest).
+ */
 export function readUserMask(
   um: string,
   ua: string | undefined,
   uf: string | undefined,
   fallbackArity: number,
 ): Read<UserMaskSpec> {
-  // A hand-written link's `+` arrives as a space (form encoding); the app writes it as %2B.
-  const tokens = um.split(',').map((t) => t.trim().replace(/ +/g, '+'));
-  if (tokens.length > MAX_COEFFICIENTS) return { ok: false, why: `more than ${MAX_COEFFICIENTS} coefficients` };
-  for (let i = 0; i < tokens.length; i++) {
-    const why = checkCoefficient(tokens[i]);
-    if (why) return { ok: false, why: `coefficient ${i + 1}: ${why}` };
-  }
-  let arity = fallbackArity;
-  if (ua !== undefined) {
-    if (!/^\d{1,7}$/.test(ua) || Number(ua) < MIN_ARITY || Number(ua) > MAX_ARITY) {
-      return { ok: false, why: `ua ${quoted(ua)} is not an arity ${MIN_ARITY}..${MAX_ARITY}` };
-    }
-    arity = Number(ua);
-  }
-  let first: number | null = null;
-  if (uf !== undefined) {
-    const f = readFirst(uf);
-    if (!f.ok) return { ok: false, why: `uf: ${f.why}` };
-    first = f.value;
-  }
-  return { ok: true, value: { arity, coefficients: tokens.map((t) => t.replace(/^\+/, '')), first } };
+  const r = readLinkMask(um, ua, uf, fallbackArity);
+  if (!r.mask.ok || r.fallbacks.length === 0) return r.mask;
+  return { ok: false, why: r.fallbacks[0].replace(/; using .*$/, '') };
 }
 
 type MaskUrlState = Pick<ScalingSlice, 'userMask'> & SchemeSlice;
@@ -48,10 +71,18 @@ type MaskUrlState = Pick<ScalingSlice, 'userMask'> & SchemeSlice;
 export const maskCodec: UrlCodec<MaskUrlState> = {
   params: ['um', 'ua', 'uf'],
   read(raw, s: Draft<MaskUrlState>, ignored) {
-    if (raw.has('um')) {
-      const read = (v: string): Read<UserMaskSpec> => readUserMask(v, raw.get('ua'), raw.get('uf'), s.arity);
-      take(raw, ignored, 'um', read, (v) => (s.userMask = v));
-    } else for (const k of ['ua', 'uf']) if (raw.has(k)) ignored.push(`${k}: no mask (um) to go with it`);
+    const um = raw.get('um');
+    if (um === undefined) {
+      for (const k of ['ua', 'uf']) if (raw.has(k)) ignored.push(`${k}: no mask (um) to go with it`);
+      return;
+    }
+    const r = readLinkMask(um, raw.get('ua'), raw.get('uf'), s.arity);
+    if (!r.mask.ok) {
+      ignored.push(`um: ${r.mask.why}; using the default`);
+      return;
+    }
+    s.userMask = r.mask.value;
+    ignored.push(...r.fallbacks);
   },
   write(s) {
     if (!s.userMask) return [];

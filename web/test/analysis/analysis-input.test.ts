@@ -60,6 +60,18 @@ describe('typing a mask', () => {
     expect(readFirst('-0')).toEqual({ ok: true, value: 0 });
     expect(readFirst('1e3').ok).toBe(false);
   });
+  it('refuses a whole number out of range as out of range, not as "not a whole number"', () => {
+    expect(readFirst('99999999999')).toEqual({
+      ok: false,
+      why: 'the first index 99999999999 is outside the range allowed, -100000 to 100000',
+    });
+    expect(readFirst('-100001')).toMatchObject({ ok: false, why: expect.stringContaining('outside the range') });
+    expect(readFirst('-100000')).toEqual({ ok: true, value: -100000 });
+    expect(readFirst('0000000000003')).toEqual({ ok: true, value: 3 });
+    expect(readFirst('1.5')).toMatchObject({ why: 'the first index "1.5" is not a whole number' });
+    expect(readArity('99999999')).toEqual({ ok: false, why: 'the arity must be from 2 to 1001, not 99999999' });
+    expect(readArity('9'.repeat(40))).toMatchObject({ why: expect.stringMatching(/not 9{24}…$/) });
+  });
 });
 
 describe('URL fields of the scaling view', () => {
@@ -86,6 +98,26 @@ describe('URL fields of the scaling view', () => {
     expect(readUserMask('1,,1', '2', undefined, 2).ok).toBe(false);
     expect(readUserMask('1,1', 'x', undefined, 2).ok).toBe(false);
     expect(readUserMask('1,1', '2', '1.5', 2).ok).toBe(false);
+  });
+  it('keeps the coefficients of a link whose ua or uf is bad, using the default for that field only', () => {
+    const big = parse('?view=3d&um=1/4,3/4,3/4,1/4&ua=2&uf=99999999999&src=mask');
+    expect(big.state.userMask).toEqual({ arity: 2, coefficients: ['1/4', '3/4', '3/4', '1/4'], first: null });
+    expect(big.state.source).toBe('mask');
+    expect(big.ignored).toEqual([
+      'uf: the first index 99999999999 is outside the range allowed, -100000 to 100000; using the default (centred)',
+    ]);
+    const arity = parse('?pts=3&a=5&um=1/4,3/4,3/4,1/4&ua=99999999&uf=-1');
+    expect(arity.state.userMask).toEqual({ arity: 5, coefficients: ['1/4', '3/4', '3/4', '1/4'], first: -1 });
+    expect(arity.ignored).toEqual(['ua: the arity must be from 2 to 1001, not 99999999; using a = 5']);
+    const both = parse('?um=1,1&ua=x&uf=<b>');
+    expect(both.state.userMask?.coefficients).toEqual(['1', '1']);
+    expect(both.ignored.map((l) => l.split(':')[0])).toEqual(['ua', 'uf']);
+    // Coefficients that cannot be read drop the mask, whatever ua and uf hold.
+    const bad = parse('?um=1,<b>&ua=x&uf=2');
+    expect(bad.state.userMask).toBeNull();
+    expect(bad.ignored).toEqual([expect.stringMatching(/^um: coefficient 2: .*; using the default$/)]);
+    // The kept mask writes a link that reloads with no notice.
+    expect(parse(encode(big.state)).ignored).toEqual([]);
   });
   it('parses the gallery links and round-trips through the codec', () => {
     const fig1 = parse('?view=scaling&pts=3&a=3&sa=3,5');
