@@ -483,6 +483,23 @@ test('Daubechies D4 as printed decimals: snapped, with a notice of what was impo
   await expect(analysis).toHaveAttribute('data-source', 'mask');
   await expect(analysis).toHaveAttribute('data-state', 'ready');
   await expect(analysis.getByTestId('snap-notice')).toContainText('2 sum rules');
+  await expect(analysis.getByTestId('snap-notice')).toContainText(
+    'miss the sum a and sum rules 1 and 2 only by rounding',
+  );
   await expect(analysis.locator('[data-fact="holder"]')).toContainText('0.55');
+  expect(errors).toEqual([]);
+});
+
+test('decimals that sum to a exactly: the notice says only the sum rule they missed was imposed', async ({ page }) => {
+  const errors = watch(page);
+  // 1/3, 2/3, 1, 2/3, 1/3 to 12 digits: the sum is exactly 3 and sum rule 1 holds; sum rule 2 only to rounding.
+  await page.goto('./?view=scaling&src=mask&um=0.333333333333,0.666666666667,1,0.666666666667,0.333333333333&ua=3');
+  const analysis = page.getByTestId('smoothness');
+  await expect(analysis).toHaveAttribute('data-state', 'ready');
+  const notice = analysis.getByTestId('snap-notice');
+  await expect(notice).toContainText('The decimals sum to a exactly and satisfy sum rule 1 as typed');
+  await expect(notice).toContainText('sum rule 2 holds only to rounding, so it was imposed');
+  await expect(notice).toContainText('2 sum rules (1 as typed)');
+  await expect(notice).not.toContainText('normalisation');
   expect(errors).toEqual([]);
 });

@@ -16,6 +16,7 @@ import { analysisClient } from './analysis-client';
 import type { AnalysisJob } from './analysis-protocol';
 import { jobKey } from './analysis-protocol';
 import { readArity, readCoefficients, readFirst } from './mask-input';
+import { snapText } from './snap-text';
 import './analysis.css';
 import { maskParameter } from '../state/state';
 
@@ -65,16 +66,6 @@ function shownAnalysis(
     const why = e instanceof Error ? e.message : String(e);
     return { ok: false, notice: h('p', { class: 'notice error', text: `The analysis could not be shown: ${why}` }) };
   }
-}
-
-/** What snapping the typed decimals imposed, and the largest change it made. */
-function snapText(sn: NonNullable<Analysis['snapped']>): string {
-  const rules = sn.sum_rules === 1 ? '1 sum rule' : `${sn.sum_rules} sum rules`;
-  const typed = sn.sum_rules_as_typed !== sn.sum_rules ? ` (${sn.sum_rules_as_typed} as typed)` : '';
-  return (
-    `The decimals miss the exact normalisation only by rounding: analysed and drawn is the nearest mask ` +
-    `summing to a with ${rules}${typed}; the largest change of a coefficient is ${sn.largest_change.toExponential(2)}.`
-  );
 }
 
 export class AnalysisPanel {

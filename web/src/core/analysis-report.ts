@@ -43,9 +43,15 @@ export interface Analysis {
   readonly work_limited?: boolean;
   /** Present when typed decimals were snapped to the nearest exact mask with the sum rules they hold to rounding. */
   readonly snapped?: {
+    /** Sum rules the snapped mask satisfies exactly. */
     readonly sum_rules: number;
+    /** Sum rules of the mask exactly as typed. */
     readonly sum_rules_as_typed: number;
+    /** Whether the typed coefficients did not sum to the arity (the sum a was imposed). */
+    readonly normalised?: boolean;
     readonly largest_change: number;
+    /** Whether typed zeros and interpolatory taps were kept (false: every coefficient moved). */
+    readonly kept_typed_zeros?: boolean;
   } | null;
 }
 
