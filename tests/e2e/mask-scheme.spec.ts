@@ -71,6 +71,100 @@ test('the mask in the scaling view: its scaling function and its table at the pa
   expect(errors).toEqual([]);
 });
 
+test("the table tab leads with the drawn mask; the family follows, headed as the paper's, for comparison", async ({
+  page,
+}) => {
+  const errors = watch(page);
+  await page.goto(`./?view=scaling&tab=mask&${TENSION}&src=mask&pv=1/16`);
+  const pane = page.locator('[data-pane="mask"]');
+  await expect(page.getByTestId('scaling-tab-mask')).toHaveText('Mask table');
+  // The first table of the tab is the drawn mask's, captioned with its one name.
+  const first = pane.locator('table').first();
+  await expect(first).toHaveAttribute('data-testid', 'user-mask-table');
+  await expect(first.locator('caption')).toHaveText('Your mask (a = 2, w = 1/16)');
+  // Then the family, under a heading that says it is not what is drawn.
+  const heading = pane.getByTestId('family-heading');
+  await expect(heading).toHaveText("For comparison, the paper's family (not drawn): the 3-ary 3-point scheme");
+  const order = await pane
+    .locator('[data-testid="user-mask-table"], [data-testid="family-heading"], [data-testid="mask-table"]')
+    .evaluateAll((els) => els.map((e) => e.getAttribute('data-testid')));
+  expect(order).toEqual(['user-mask-table', 'family-heading', 'mask-table']);
+  await expect(pane.getByTestId('mask-table').locator('caption')).toContainText('Table I');
+  // Without src=mask the family leads, as in the paper, and the editor's mask follows, headed so.
+  await page.goto(`./?view=scaling&tab=mask&${TENSION}&pv=1/16`);
+  await expect(page.getByTestId('scaling-tab-mask')).toHaveText('Tables I and II');
+  await expect(page.locator('[data-pane="mask"] table').first()).toHaveAttribute('data-testid', 'mask-table');
+  await expect(page.getByTestId('user-mask-heading')).toContainText(
+    'the mask in the editor, your mask (a = 2, w = 1/16)',
+  );
+  expect(errors).toEqual([]);
+});
+
+test("the smoothness tab with a mask drawn says the table is the family's and where the mask's analysis is", async ({
+  page,
+}) => {
+  const errors = watch(page);
+  await page.goto(`./?view=scaling&tab=smooth&${TENSION}&src=mask&pv=1/16`);
+  const note = page.getByTestId('smooth-drawn-note');
+  await expect(note).toContainText('The smoothness of your mask (a = 2, w = 1/16)');
+  await expect(note).toContainText('Its analysis is in the side panel');
+  await expect(note).toContainText('plots them against w');
+  await expect(page.getByTestId('smooth-tab').locator('h2')).toHaveText(
+    "For comparison, the paper's family (not drawn): smoothness against the arity",
+  );
+  // The analysis it points to is there, for the drawn mask.
+  await expect(page.getByTestId('smoothness').locator('.scheme-title')).toHaveText('Your mask (a = 2, w = 1/16)');
+  // The family drawn: the tab is as it was.
+  await page.goto('./?view=scaling&tab=smooth&pts=3&a=3');
+  await expect(page.getByTestId('smooth-tab').locator('h2')).toHaveText('Smoothness against the arity');
+  await expect(page.getByTestId('smooth-drawn-note')).toHaveCount(0);
+  expect(errors).toEqual([]);
+});
+
+test('overlaid arities with a mask drawn: not drawn, and the plot says so', async ({ page }) => {
+  const errors = watch(page);
+  await page.goto(`./?view=scaling&${TENSION}&src=mask&pv=1/16&sa=5,7`);
+  const plot = page.getByTestId('scaling-plot');
+  await expect(plot).toHaveAttribute('data-curves', '1');
+  await expect(page.getByTestId('overlay-ignored')).toContainText('Overlay a = 5, 7 not drawn');
+  expect(param(page, 'sa')).toBe('5,7');
+  // Unticked, the family is drawn with its overlay, and the note goes.
+  await page.getByTestId('mask-draw').uncheck();
+  await expect(plot).toHaveAttribute('data-arities', '3,5,7');
+  await expect(page.getByTestId('overlay-ignored')).toHaveCount(0);
+  expect(errors).toEqual([]);
+});
+
+test('a mask with no sum rule: the plot is its cascade at level L, not φ, and says so', async ({ page }) => {
+  const errors = watch(page);
+  await page.goto('./?view=scaling&src=mask&um=3/4,1/2,3/4&ua=2&deriv=1');
+  await expect(page.getByTestId('smoothness').getByTestId('smoothness-class')).toHaveAttribute(
+    'data-class',
+    'does not converge',
+  );
+  const plot = page.getByTestId('scaling-plot');
+  const curve = plot.locator('.panel-0 path.curve');
+  await expect(curve).toHaveAttribute('data-sum-rule', 'false');
+  await expect(curve).toHaveAttribute('data-label', 'cascade of your mask (a = 2), no sum rule');
+  await expect(plot.locator('.panel-0 .axis-label')).toHaveText('cascade, level 4');
+  await expect(plot.locator('.panel-1 .axis-label')).toHaveText('its divided differences');
+  await expect(plot).toHaveAttribute(
+    'aria-label',
+    /^The cascade at level 4 of your mask \(a = 2\), which satisfies no/,
+  );
+  const notes = page.locator('.scaling-notes');
+  await expect(notes).toContainText('No scaling function: the mask satisfies no sum rule');
+  await expect(notes).toContainText('The curve is the cascade at level 4');
+  await expect(notes).not.toContainText('approximation of φ');
+  // The editor's small plot says the same.
+  await expect(page.getByTestId('mask-plot')).toHaveAttribute('aria-label', /^The cascade at level \d \(no sum rule/);
+  // A mask with a sum rule keeps its φ.
+  await page.goto(`./?view=scaling&${CHAIKIN}&src=mask`);
+  await expect(plot.locator('.panel-0 path.curve')).toHaveAttribute('data-sum-rule', 'true');
+  await expect(plot.locator('.panel-0 .axis-label')).toHaveText('2φ');
+  expect(errors).toEqual([]);
+});
+
 test("the scaling plot names the drawn mask as the scheme panel does, not the family's N", async ({ page }) => {
   const errors = watch(page);
   // The family is the 5-point scheme; the mask drawn instead is binary, with w = 1/16.
@@ -415,6 +509,29 @@ test('hostile masks and values in the URL: a notice, the family drawn, nothing t
     await expect(refined(page)).toHaveAttribute('data-point-count', /\d+/);
     await expect(page.getByTestId('notice').first()).toBeVisible();
   }
+  expect(errors).toEqual([]);
+});
+
+test('a link with a bad uf or ua keeps the coefficients in the editor, the bad field at its default', async ({
+  page,
+}) => {
+  const errors = watch(page);
+  await page.goto('./?view=3d&um=1/4,3/4,3/4,1/4&ua=2&uf=99999999999&src=mask');
+  const notice = page.locator('#notices [data-testid="notice"]');
+  await expect(notice).toContainText(
+    'uf: the first index 99999999999 is outside the range allowed, -100000 to 100000; using the default (centred)',
+  );
+  await expect(notice).not.toContainText('not a whole number');
+  // The coefficients stay, centred: Chaikin's mask is drawn (8 control points doubled 4 times at L = 4).
+  await expect(page.getByTestId('mask-coefficients')).toHaveValue('1/4, 3/4, 3/4, 1/4');
+  await expect(page.getByTestId('mask-first')).toHaveValue('');
+  await expect(page.getByTestId('mask-draw')).toBeChecked();
+  await expect(refined(page)).toHaveAttribute('data-point-count', String(8 * 2 ** 4));
+  // A bad arity: the family's a is used for it, the coefficients stay in the editor.
+  await page.goto(`./?view=2d&lv=2&closed=1&${SQUARE}&um=1/4,3/4,3/4,1/4&ua=x&uf=-1`);
+  await expect(notice.filter({ hasText: 'ua:' })).toContainText('the arity "x" is not a whole number; using a = 3');
+  await expect(page.getByTestId('mask-coefficients')).toHaveValue('1/4, 3/4, 3/4, 1/4');
+  await expect(page.getByTestId('mask-arity')).toHaveValue('3');
   expect(errors).toEqual([]);
 });
 

@@ -343,7 +343,9 @@ export class AnalysisPanel {
         compact: true,
       });
       svg.setAttribute('data-testid', 'mask-plot');
-      svg.setAttribute('aria-label', `The scaling function of ${name}, support [${c.support.join(', ')}]`);
+      // A mask with no sum rule has no scaling function: the plot is its cascade, which does not converge.
+      const what = c.sumRule ? 'The scaling function' : `The cascade at level ${c.level} (no sum rule: no limit)`;
+      svg.setAttribute('aria-label', `${what} of ${name}, support [${c.support.join(', ')}]`);
       return svg;
     } catch (e) {
       return h('p', { class: 'notice error', text: `No plot: ${e instanceof Error ? e.message : String(e)}` });

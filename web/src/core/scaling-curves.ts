@@ -2,7 +2,7 @@
 // optionally its divided differences (first and second derivatives).
 
 import { dividedDifferences } from '@asub/wasm';
-import { differenceXs, gridXs, MAX_PLOT_POINTS, maskSupport, maxScaled, plotLevel } from './scaling-data';
+import { differenceXs, gridXs, hasSumRule, MAX_PLOT_POINTS, maskSupport, maxScaled, plotLevel } from './scaling-data';
 import { schemeOf, userMaskAt } from './schemes';
 
 export interface Series {
@@ -26,6 +26,11 @@ export interface ScalingCurve {
    * approximation of them.
    */
   readonly exact: boolean;
+  /**
+   * Whether the mask satisfies a sum rule (always for the family). Without one the cascade does not
+   * converge: there is no φ, and the curve is only the cascade at its level.
+   */
+  readonly sumRule: boolean;
   /** derivatives[0] = φ′, derivatives[1] = φ″, as many as asked for. */
   readonly derivatives: readonly Series[];
   /**
@@ -43,14 +48,16 @@ interface Cascade {
   supportValues(): Float64Array;
 }
 
-function curveOf(
-  src: Cascade,
-  arity: number,
-  label: string,
-  support: readonly [string, string] | null,
-  wanted: number,
-  deriv: 0 | 1 | 2,
-): ScalingCurve {
+/** Who the curve is of: its legend text, arity, exact support (null: the core's decimals) and sum rule. */
+interface CurveOwner {
+  readonly label: string;
+  readonly arity: number;
+  readonly support: readonly [string, string] | null;
+  readonly sumRule: boolean;
+}
+
+function curveOf(src: Cascade, owner: CurveOwner, wanted: number, deriv: 0 | 1 | 2): ScalingCurve {
+  const { label, arity, support, sumRule } = owner;
   const sv = src.supportValues();
   const supportValues = [sv[0], sv[1]] as const;
   const level = plotLevel(sv[1] - sv[0], arity, wanted, MAX_PLOT_POINTS);
@@ -80,6 +87,7 @@ function curveOf(
     support: support ?? [String(sv[0]), String(sv[1])],
     phi: { xs: gridXs(grid), ys: values },
     exact: src.scalingExact(),
+    sumRule,
     derivatives,
     secondJump,
   };
@@ -89,7 +97,7 @@ function curveOf(
 export function schemeCurve(points: number, arity: number, wanted: number, deriv: 0 | 1 | 2): ScalingCurve {
   const s = schemeOf(points, arity);
   const sup = s.support();
-  return curveOf(s, arity, `a = ${arity}`, [sup[0], sup[1]], wanted, deriv);
+  return curveOf(s, { label: `a = ${arity}`, arity, support: [sup[0], sup[1]], sumRule: true }, wanted, deriv);
 }
 
 /** A typed mask's scaling function. Throws the core's Error for an invalid mask. */
@@ -103,5 +111,7 @@ export function maskCurve(
   value: string | null = null,
 ): ScalingCurve {
   const m = userMaskAt({ arity, coefficients, first }, value);
-  return curveOf(m, arity, label, maskSupport(m.firstIndex(), m.coefficients().length, arity), wanted, deriv);
+  const [k0, ps] = [m.firstIndex(), m.coefficients()];
+  const support = maskSupport(k0, ps.length, arity);
+  return curveOf(m, { label, arity, support, sumRule: hasSumRule(k0, ps, arity) }, wanted, deriv);
 }

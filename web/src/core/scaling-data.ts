@@ -73,3 +73,29 @@ export function ratioText(k: number, d: number): string {
 export function maskSupport(first: number, count: number, arity: number): [string, string] {
   return [ratioText(first, arity - 1), ratioText(first + count - 1, arity - 1)];
 }
+
+/** "-7/243" or "3" (the core's exact texts) as a numerator and a positive denominator, or null. */
+function exactParts(t: string): [bigint, bigint] | null {
+  const m = /^(-?\d+)(?:\/(\d+))?$/.exec(t);
+  if (!m) return null;
+  const d = BigInt(m[2] ?? '1');
+  return d === 0n ? null : [BigInt(m[1]), d];
+}
+
+/**
+ * Whether the mask p_first, p_first+1, ... (the core's exact texts) satisfies the first sum rule:
+ * the coefficients of each phase r sum to 1, sum_j p_{r + a j} = 1 for r = 0 .. a-1. Without it the
+ * cascade does not converge (the scheme does not even reproduce constants) and there is no scaling
+ * function: the plot must not call the cascade φ. False for a coefficient that is not exact text.
+ */
+export function hasSumRule(first: number, coefficients: readonly string[], arity: number): boolean {
+  const sums = Array.from({ length: arity }, (): [bigint, bigint] => [0n, 1n]);
+  for (let i = 0; i < coefficients.length; i++) {
+    const p = exactParts(coefficients[i]);
+    if (!p) return false;
+    const r = (((first + i) % arity) + arity) % arity;
+    const [n, d] = sums[r];
+    sums[r] = [n * p[1] + p[0] * d, d * p[1]];
+  }
+  return sums.every(([n, d]) => n === d);
+}

@@ -56,6 +56,15 @@ function phiLabel(text: SVGTextElement, arity: number, points: number | null, or
   if (points !== null) t.append('tspan').attr('dy', '0.3em').attr('font-size', '70%').text(String(points));
 }
 
+/**
+ * The panel's name when no curve in it has a φ (a mask with no sum rule, whose cascade does not
+ * converge): what is drawn is the cascade at its level and its divided differences, not φ, φ′, φ″.
+ */
+function cascadeLabel(text: SVGTextElement, order: number, level: number): void {
+  const names = [`cascade, level ${level}`, 'its divided differences', 'its second divided differences'];
+  select(text).text(names[order] ?? '');
+}
+
 type Scale = ReturnType<typeof scaleLinear<number, number>>;
 type GroupSel = Selection<SVGGElement, unknown, null, undefined>;
 
@@ -88,6 +97,7 @@ function drawCurve(plot: GroupSel, g: GroupSel, c: PlotCurve, i: number, s: Seri
     .attr('stroke-dasharray', c.dashed ? '6 4' : null)
     .attr('data-arity', c.arity)
     .attr('data-label', c.label)
+    .attr('data-sum-rule', String(c.sumRule))
     .attr('data-point-count', s.xs.length)
     .attr('data-support', c.support.join(','))
     .attr('data-level', c.level)
@@ -166,9 +176,12 @@ function drawPanelOf(
     .attr('x', MARGIN.left + 8)
     .attr('y', top + 16)
     .node() as SVGTextElement;
-  phiLabel(axisLabel, curves[0]?.arity ?? 0, opt.points, p);
-  // Several arities: no single a to write before φ.
-  if (curves.length !== 1) select(axisLabel).select('tspan').text('');
+  if (curves.length > 0 && curves.every((c) => !c.sumRule)) cascadeLabel(axisLabel, p, curves[0].level);
+  else {
+    phiLabel(axisLabel, curves[0]?.arity ?? 0, opt.points, p);
+    // Several arities: no single a to write before φ.
+    if (curves.length !== 1) select(axisLabel).select('tspan').text('');
+  }
 
   const clipId = `clip-${Math.random().toString(36).slice(2)}-${p}`;
   g.append('clipPath')

@@ -4,23 +4,28 @@
 //   smooth  the smoothness table and its plot against a
 // Each tab re-renders only when the state it shows changes, and only while the view is visible.
 
-import { familyMask, trimmedUserMask } from '../core/family-mask';
-import { maskCurve, type ScalingCurve, schemeCurve } from '../core/scaling-curves';
+import { maskCurve, schemeCurve } from '../core/scaling-curves';
 import { curveArities } from '../core/scaling-data';
 import { maskErrorAt } from '../core/schemes';
 import { CURVE_COLORS, MASK_COLOR, type PlotCurve, scalingPlotSvg } from '../draw/scaling-plot';
 import { historyOutlook } from '../state/doc-parts';
 import { maskName } from '../state/mask-name';
-import { type AppState, drawnMask, MAX_LEVELS, type ScalingTab, schemeProblem } from '../state/state';
+import {
+  type AppState,
+  drawnMask,
+  MAX_LEVELS,
+  type ScalingTab,
+  schemeProblem,
+  type UserMaskSpec,
+} from '../state/state';
 import type { MountedView, ViewContext } from '../state/view';
-import { h, NoticeSlot } from '../ui/dom';
+import { h, NoticeSlot, setText } from '../ui/dom';
 import { nextTask } from '../ui/tasks';
 import { undoButtons } from '../ui/undo-buttons';
-import { symbolLatex, userMaskCaption } from './mask-export';
-import { familyLayout, familyRows, maskLayout, maskRows } from './mask-layout';
-import { copyButton, maskTableBlock, symbolElement } from './mask-table-view';
+import { maskTabContent } from './mask-tab';
+import { cascadeNotes, kinkNote, overlayNote } from './plot-notes';
 import { readScalingArities } from './scaling-url';
-import { smoothnessSection } from './smoothness-view';
+import { drawnSmoothnessNote, smoothnessSection } from './smoothness-view';
 import './scaling.css';
 
 const TAB_LABELS: Record<ScalingTab, string> = {
@@ -28,22 +33,12 @@ const TAB_LABELS: Record<ScalingTab, string> = {
   mask: 'Tables I and II',
   smooth: 'Smoothness table',
 };
+/** With a mask drawn, the table tab leads with the mask's table (the paper's tables follow it). */
+const DRAWN_MASK_TAB = 'Mask table';
 const PLOT_WIDTH = 780;
 const PLOT_HEIGHT = 330;
-/** Most table rows shown (the first and last half); a = 1001 has a thousand phases. */
-const MAX_TABLE_ROWS = 41;
-
-const ROMAN: Record<number, string> = { 3: 'Table I', 5: 'Table II' };
-
 function keyOf(...parts: unknown[]): string {
   return JSON.stringify(parts);
-}
-
-/** The rows shown: all of them, or the first and last MAX_TABLE_ROWS/2. */
-function shownRows(rows: number[]): { rows: number[]; cut: number } {
-  if (rows.length <= MAX_TABLE_ROWS) return { rows, cut: 0 };
-  const half = Math.floor(MAX_TABLE_ROWS / 2);
-  return { rows: [...rows.slice(0, half), ...rows.slice(-half)], cut: rows.length - 2 * half };
 }
 
 class ScalingView implements MountedView {
@@ -169,6 +164,8 @@ class ScalingView implements MountedView {
 
   private update(s: AppState): void {
     if (!this.active) return;
+    const maskTab = this.tabs.get('mask');
+    if (maskTab) setText(maskTab, drawnMask(s) ? DRAWN_MASK_TAB : TAB_LABELS.mask);
     for (const [t, b] of this.tabs) {
       b.setAttribute('aria-selected', String(t === s.tab));
       // One tab stop for the tab list; the arrow keys move between the tabs.
@@ -221,158 +218,83 @@ class ScalingView implements MountedView {
     }
     if (dropped.length)
       notes.push(`Not drawn: a = ${dropped.join(', ')} (the ${s.points}-point scheme needs an odd arity).`);
-    const m = s.userMask;
-    const name = m ? maskName({ ...m, value: s.paramValue }) : '';
-    if (m && maskErrorAt(m, s.paramValue) === null) {
+    const mask = s.userMask && maskErrorAt(s.userMask, s.paramValue) === null ? s.userMask : null;
+    if (mask) {
       if (await stale()) return;
-      try {
-        curves.push({
-          ...maskCurve(m.arity, m.coefficients, m.first, s.levels, s.deriv, name, s.paramValue),
-          color: drawn ? CURVE_COLORS[0] : MASK_COLOR,
-          dashed: !drawn,
-        });
-      } catch (e) {
-        notes.push(`Your mask: ${e instanceof Error ? e.message : String(e)}`);
-      }
+      const made = this.maskPlotCurve(s, mask, drawn !== null);
+      if ('note' in made) notes.push(made.note);
+      else curves.push(made.curve);
     }
     if (await stale()) return;
+    this.showPlot(s, curves, arities);
+    if (s.deriv === 2) notes.push(...curves.map(kinkNote).filter((t) => t !== ''));
+    notes.push(...cascadeNotes(curves), 'Dashed verticals: the support, with its exact ends.');
+    const ignored = drawn ? overlayNote(s.scalingArities, s.points, maskName(drawn)) : null;
+    this.plotNotes.replaceChildren(
+      ...(ignored ? [h('p', { class: 'scaling-note', 'data-testid': 'overlay-ignored', text: ignored })] : []),
+      ...notes.map((t) => h('p', { class: 'scaling-note', text: t })),
+    );
+  }
+
+  /**
+   * The typed mask's curve: solid when it is drawn, dashed beside the family otherwise. A mask with
+   * no sum rule has no φ: its curve is named the cascade it is (it does not converge).
+   */
+  private maskPlotCurve(s: AppState, m: UserMaskSpec, drawn: boolean): { curve: PlotCurve } | { note: string } {
+    const name = maskName({ ...m, value: s.paramValue });
+    try {
+      const c = maskCurve(m.arity, m.coefficients, m.first, s.levels, s.deriv, name, s.paramValue);
+      const label = c.sumRule ? name : `cascade of ${name}, no sum rule`;
+      return { curve: { ...c, label, color: drawn ? CURVE_COLORS[0] : MASK_COLOR, dashed: !drawn } };
+    } catch (e) {
+      return { note: `Your mask: ${e instanceof Error ? e.message : String(e)}` };
+    }
+  }
+
+  /** The plot of `curves`, with the attributes the tests and assistive technology read. */
+  private showPlot(s: AppState, curves: readonly PlotCurve[], arities: readonly number[]): void {
+    const drawn = drawnMask(s);
     // A drawn mask is no N-point scheme: its φ is written without the family's N.
     const points = drawn ? null : s.points;
     const svg = scalingPlotSvg(curves, { width: PLOT_WIDTH, height: PLOT_HEIGHT, points, deriv: s.deriv });
     svg.setAttribute('data-testid', 'scaling-plot');
     svg.setAttribute('data-curves', String(curves.length));
     svg.setAttribute('data-source', drawn ? 'mask' : 'family');
-    svg.setAttribute(
-      'data-arities',
-      curves
-        .filter((c) => !c.dashed)
-        .map((c) => c.arity)
-        .join(','),
-    );
+    const solid = curves.filter((c) => !c.dashed);
+    svg.setAttribute('data-arities', solid.map((c) => c.arity).join(','));
     svg.setAttribute('data-deriv', String(s.deriv));
     svg.setAttribute('data-support', curves.map((c) => c.support.join(',')).join(';'));
     const family = `Scaling functions of the ${s.points}-point scheme for a = ${arities.join(', ')}`;
-    svg.setAttribute('aria-label', drawn ? `Scaling function of ${name}` : family);
+    const name = drawn ? maskName(drawn) : '';
+    const lone = drawn ? solid[0] : undefined;
+    const label =
+      lone && !lone.sumRule
+        ? `The cascade at level ${lone.level} of ${name}, which satisfies no sum rule: it does not converge, ` +
+          'so there is no scaling function'
+        : `Scaling function of ${name}`;
+    svg.setAttribute('aria-label', drawn ? label : family);
     this.plotHost.replaceChildren(svg);
-    if (s.deriv === 2) notes.push(...curves.filter((c) => c.secondJump !== null).map((c) => kinkNote(c)));
-    notes.push(cascadeNote(curves), 'Dashed verticals: the support, with its exact ends.');
-    this.plotNotes.replaceChildren(...notes.map((t) => h('p', { class: 'scaling-note', text: t })));
   }
 
   // ---- Tables I/II ------------------------------------------------------------------------------
 
   private renderMask(s: AppState): void {
-    const key = keyOf(s.points, s.arity, s.userMask, s.paramValue);
+    const key = keyOf(s.points, s.arity, s.userMask, s.paramValue, s.source);
     if (key === this.keys.mask) return;
     this.keys.mask = key;
-    const pane = this.panes.mask;
-    pane.replaceChildren();
-    const fam = familyMask(s.points, s.arity);
-    const all = familyRows(s.points, s.arity);
-    const { rows, cut } = shownRows(all);
-    const layout = familyLayout(s.points, fam.mask);
-    const shown = cut ? { ...layout, ...maskLayout(fam.mask, rows, layout.columns) } : layout;
-    const title =
-      `${ROMAN[s.points] ? `${ROMAN[s.points]}: w` : 'W'}eights of the ${s.arity}-ary ` +
-      `${s.points}-point subdivision scheme`;
-    pane.append(
-      h(
-        'section',
-        {},
-        h('p', {
-          class: 'subtle',
-          text:
-            'Row ak + l is the new point, column k + j the coarse point; the entry is p_{l−aj}. Hover an ' +
-            'entry for its decimal.',
-        }),
-        maskTableBlock(shown, title),
-        cut ? h('p', { class: 'subtle', text: `${cut} middle rows of ${all.length} are not shown.` }) : null,
-      ),
-      h(
-        'section',
-        {},
-        // A second-level heading (the page has its h1), styled as the smaller one it was.
-        h('h2', { class: 'symbol-heading', text: 'The factored symbol (Theorems 1 and 2)' }),
-        symbolElement(s.arity, s.points, fam.shift, fam.s),
-        h('p', {
-          class: 'subtle',
-          text:
-            `That is z^s ((1/a)(1 − z^a)/(1 − z))^N S(z) with s = ${fam.shift}, since (1 − z^a)/(1 − z) = 1 ` +
-            `+ z + ⋯ + z^(a−1).`,
-        }),
-        h('p', {
-          class: 'subtle',
-          'data-testid': 'symbol-s',
-          text: `S(z) coefficients, lowest degree first: ${fam.s.join(', ')}`,
-        }),
-        symbolCopy(s.arity, s.points, fam.shift, fam.s),
-      ),
-    );
-    const m = s.userMask;
-    if (m && maskErrorAt(m, s.paramValue) === null) {
-      const um = trimmedUserMask(m, s.paramValue);
-      const ur = shownRows(maskRows(um));
-      const caption = userMaskCaption({ ...m, value: s.paramValue });
-      pane.append(h('section', {}, maskTableBlock(maskLayout(um, ur.rows), caption, 'user-mask-table')));
-    }
+    this.panes.mask.replaceChildren(...maskTabContent(s));
   }
 
   // ---- smoothness --------------------------------------------------------------------------------
 
   private renderSmooth(s: AppState): void {
-    const key = keyOf(s.points, s.arity);
+    const drawn = drawnMask(s);
+    const key = keyOf(s.points, s.arity, drawn);
     if (key === this.keys.smooth) return;
     this.keys.smooth = key;
-    this.panes.smooth.replaceChildren(smoothnessSection({ points: s.points, arity: s.arity }));
+    const section = smoothnessSection({ points: s.points, arity: s.arity }, drawn !== null);
+    this.panes.smooth.replaceChildren(...(drawn ? [drawnSmoothnessNote(drawn)] : []), section);
   }
-}
-
-function symbolCopy(arity: number, points: number, shift: number, sCoeffs: readonly string[]): HTMLElement {
-  const out = h('div', { class: 'copy-out' });
-  return h(
-    'div',
-    {},
-    h(
-      'div',
-      { class: 'copy-buttons' },
-      copyButton('Copy symbol as LaTeX', 'copy-symbol', () => symbolLatex(arity, points, shift, sCoeffs), out),
-    ),
-    out,
-  );
-}
-
-/**
- * How the plotted values were made. For an interpolatory mask the delta sequence refined L times is
- * φ at the points (i_min + j)/a^L; for another (Chaikin, B-splines) the cascade alone is not φ
- * (at L = 1 it is the mask), and the core convolves it with φ at the integers to make it exact.
- */
-function cascadeNote(curves: readonly ScalingCurve[]): string {
-  const approximate = curves.filter((c) => !c.exact).map((c) => c.label);
-  const how =
-    'The cascade: the delta sequence refined L times, convolved with φ at the integers where the mask is not ' +
-    'interpolatory, gives φ exactly at the points of an a-adic grid; x is in coarse units.';
-  if (approximate.length === 0) return how;
-  return (
-    `${how} For ${approximate.join(', ')} φ at the integers was not found (no single solution, or too wide a ` +
-    'support): the curve is the cascade alone, an approximation of φ.'
-  );
-}
-
-function kinkNote(c: ScalingCurve): string {
-  const j = c.secondJump;
-  if (!j) return '';
-  const ratio = j.before > 0 ? j.here / j.before : 1;
-  const verdict =
-    ratio > 1.1
-      ? `it grows (× ${ratio.toFixed(2)} per level): φ′ is not even bounded there, so φ is not C¹`
-      : ratio > 0.9
-        ? 'it stays put: φ′ jumps (a kink), so φ is not C¹'
-        : `it shrinks (× ${ratio.toFixed(2)} per level): no jump of φ′ shows`;
-  return (
-    `${c.label}: max |φ″|·h = ${j.before.toFixed(4)} at level ${c.level - 1}, ${j.here.toFixed(4)} at level ` +
-    `${c.level}; ` +
-    `${verdict}. (Numerical evidence; the class in the analysis panel is the proof.)`
-  );
 }
 
 /** Mounts the scaling-function view in its section. */

@@ -6,6 +6,8 @@ import { scaleLinear } from 'd3-scale';
 import { type Selection, select } from 'd3-selection';
 import { line } from 'd3-shape';
 import { bound, classText, estimate } from '../core/analysis-report';
+import { maskName } from '../state/mask-name';
+import { type MaskAtValue, maskParameter } from '../state/state';
 import { h } from '../ui/dom';
 import { SVG_NS } from '../ui/svg';
 import { SMOOTHNESS_ROWS, type SmoothnessRow, seriesByPoints } from './smoothness-data';
@@ -196,11 +198,18 @@ export function smoothnessPlot(
   return svg;
 }
 
-export function smoothnessSection(current: { points: number; arity: number }): HTMLElement {
+/**
+ * The smoothness tab's table and plot: the family's schemes against a. With a mask drawn
+ * (`forComparison`), the heading says it is the paper's family, shown for comparison.
+ */
+export function smoothnessSection(current: { points: number; arity: number }, forComparison = false): HTMLElement {
+  const title = forComparison
+    ? "For comparison, the paper's family (not drawn): smoothness against the arity"
+    : 'Smoothness against the arity';
   return h(
     'div',
     { class: 'smooth-section', 'data-testid': 'smooth-tab' },
-    h('h2', { text: 'Smoothness against the arity' }),
+    h('h2', { text: title }),
     h('p', {
       class: 'subtle',
       text:
@@ -209,5 +218,31 @@ export function smoothnessSection(current: { points: number; arity: number }): H
     }),
     smoothnessPlot(SMOOTHNESS_ROWS, current),
     h('div', { class: 'table-scroll' }, smoothnessTable(SMOOTHNESS_ROWS, current)),
+  );
+}
+
+/**
+ * What the tab says first when every view draws a typed mask: the table below is the family's, and
+ * the drawn mask's own smoothness is in the side panel (its analysis runs in the analysis panel's
+ * worker, live; the sweep plots it against the parameter). The tab once showed the family's table
+ * alone, as though it were the drawn scheme's.
+ */
+export function drawnSmoothnessNote(m: MaskAtValue): HTMLElement {
+  const p = maskParameter(m.coefficients);
+  const sweep =
+    p.ok && p.value !== null
+      ? `, and “Smoothness against the parameter” under Your scheme plots them against ${p.value}`
+      : '';
+  return h(
+    'div',
+    { class: 'drawn-note', 'data-testid': 'smooth-drawn-note' },
+    h('h2', { text: `The smoothness of ${maskName(m)}` }),
+    h('p', {
+      text:
+        `Every view draws ${maskName(m)}. Its analysis is in the side panel: the Analysis section gives its ` +
+        `Hölder bounds, Sobolev exponent and class${sweep}. The table and the plot below are not the drawn ` +
+        "mask's: they are the paper's family of a-ary N-point schemes, for comparison (the row marked is the " +
+        'family scheme chosen in the Scheme panel).',
+    }),
   );
 }

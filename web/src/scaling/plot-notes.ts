@@ -1,0 +1,74 @@
+// The notes under the scaling plot: how its values were made (the cascade, exact or not), what a
+// curve without a sum rule is (no φ: the cascade at its level, which converges to nothing), the
+// second differences' evidence of a kink, and what of the link the plot does not draw.
+
+import type { ScalingCurve } from '../core/scaling-curves';
+
+/** A plotted curve, dashed when it is the editor's mask beside the family. */
+export type NotedCurve = ScalingCurve & { readonly dashed?: boolean };
+
+/**
+ * How the plotted values were made. For an interpolatory mask the delta sequence refined L times is
+ * φ at the points (i_min + j)/a^L; for another (Chaikin, B-splines) the cascade alone is not φ
+ * (at L = 1 it is the mask), and the core convolves it with φ at the integers to make it exact. A
+ * mask with no sum rule has no φ at all (its cascade does not converge), and is said apart.
+ */
+export function cascadeNotes(curves: readonly NotedCurve[]): string[] {
+  const converging = curves.filter((c) => c.sumRule);
+  const approximate = converging.filter((c) => !c.exact).map((c) => c.label);
+  const notes: string[] = [];
+  if (converging.length > 0) {
+    const how =
+      'The cascade: the delta sequence refined L times, convolved with φ at the integers where the mask is not ' +
+      'interpolatory, gives φ exactly at the points of an a-adic grid; x is in coarse units.';
+    notes.push(
+      approximate.length === 0
+        ? how
+        : `${how} For ${approximate.join(', ')} φ at the integers was not found (no single solution, or too wide a ` +
+            'support): the curve is the cascade alone, an approximation of φ.',
+    );
+  }
+  for (const c of curves.filter((k) => !k.sumRule)) notes.push(noSumRuleNote(c));
+  return notes;
+}
+
+/** What the curve of a mask without a sum rule is: the cascade at its level, and no approximation of anything. */
+export function noSumRuleNote(c: NotedCurve): string {
+  const which = c.dashed ? 'The dashed curve' : 'The curve';
+  return (
+    'No scaling function: the mask satisfies no sum rule (the coefficients of some phase r do not sum to 1, ' +
+    'sum_j p_{r+aj} ≠ 1), so its cascade does not converge and there is no φ to approximate. ' +
+    `${which} is the cascade at level ${c.level}, the delta sequence refined ${c.level} times, as it stands at ` +
+    'that level; more levels change it without end. x is in coarse units.'
+  );
+}
+
+/** What φ″'s largest jump does from one level to the next, and what that says of φ′ (numerical evidence). */
+export function kinkNote(c: ScalingCurve): string {
+  const j = c.secondJump;
+  if (!j || !c.sumRule) return '';
+  const ratio = j.before > 0 ? j.here / j.before : 1;
+  const verdict =
+    ratio > 1.1
+      ? `it grows (× ${ratio.toFixed(2)} per level): φ′ is not even bounded there, so φ is not C¹`
+      : ratio > 0.9
+        ? 'it stays put: φ′ jumps (a kink), so φ is not C¹'
+        : `it shrinks (× ${ratio.toFixed(2)} per level): no jump of φ′ shows`;
+  return (
+    `${c.label}: max |φ″|·h = ${j.before.toFixed(4)} at level ${c.level - 1}, ${j.here.toFixed(4)} at level ` +
+    `${c.level}; ` +
+    `${verdict}. (Numerical evidence; the class in the analysis panel is the proof.)`
+  );
+}
+
+/**
+ * The overlay arities of the link (`sa`) are the family's N-point schemes: with a mask drawn the
+ * plot shows the mask alone, and says so rather than dropping them without a word.
+ */
+export function overlayNote(arities: readonly number[], points: number, name: string): string | null {
+  if (arities.length === 0) return null;
+  return (
+    `Overlay a = ${arities.join(', ')} not drawn: the overlaid arities are the ${points}-point family's, and every ` +
+    `view draws ${name}. They are kept: untick “Draw the mask of the editor in every view” to see them.`
+  );
+}

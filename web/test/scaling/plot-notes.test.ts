@@ -1,0 +1,76 @@
+// A mask with no sum rule has no scaling function: its curve is the cascade at its level, named so,
+// and the notes say what it is (they once called it "an approximation of φ"). Overlaid arities a
+// drawn mask leaves out are said, not dropped without a word.
+import { readFileSync } from 'node:fs';
+import { fileURLToPath } from 'node:url';
+import { beforeAll, describe, expect, it } from 'vitest';
+import { initSync } from '../../../core-rs/pkg/asub.js';
+import { maskCurve, schemeCurve } from '../../src/core/scaling-curves';
+import { hasSumRule } from '../../src/core/scaling-data';
+import { cascadeNotes, kinkNote, overlayNote } from '../../src/scaling/plot-notes';
+
+const root = fileURLToPath(new URL('../../../', import.meta.url));
+beforeAll(() => {
+  initSync({ module: readFileSync(`${root}core-rs/pkg/asub_bg.wasm`) });
+});
+
+describe('the sum rule of a mask, exactly', () => {
+  it('holds when each phase sums to 1', () => {
+    expect(hasSumRule(-1, ['1/4', '3/4', '3/4', '1/4'], 2)).toBe(true);
+    expect(hasSumRule(-3, ['-1/16', '0', '9/16', '1', '9/16', '0', '-1/16'], 2)).toBe(true);
+    expect(hasSumRule(-2, ['1/3', '2/3', '1', '2/3', '1/3'], 3)).toBe(true);
+  });
+  it('fails when the sum is a but the phases are not 1 each, or for text that is not exact', () => {
+    // 3/4, 1/2, 3/4 sums to 2 = a: normalised, but phase 0 has 1/2 and phase 1 has 3/2.
+    expect(hasSumRule(-1, ['3/4', '1/2', '3/4'], 2)).toBe(false);
+    expect(hasSumRule(0, ['1', '1', '1'], 2)).toBe(false);
+    expect(hasSumRule(0, ['w', '1'], 2)).toBe(false);
+    expect(hasSumRule(0, ['1/0', '1'], 2)).toBe(false);
+  });
+  it('counts phases of negative indices mod a', () => {
+    // p_{-1} = 1 is phase 1 (mod 2), p_0 = 1 phase 0.
+    expect(hasSumRule(-1, ['1', '1'], 2)).toBe(true);
+    expect(hasSumRule(-5, ['1', '0', '1'], 2)).toBe(false);
+  });
+});
+
+describe('the curve of a mask without a sum rule', () => {
+  it('is marked as such by the core door, and the family always has one', () => {
+    const c = maskCurve(2, ['3/4', '1/2', '3/4'], null, 4, 0, 'your mask (a = 2)');
+    expect(c.sumRule).toBe(false);
+    expect(c.level).toBe(4);
+    expect(maskCurve(2, ['1/4', '3/4', '3/4', '1/4'], -1, 4, 0).sumRule).toBe(true);
+    expect(schemeCurve(3, 3, 4, 0).sumRule).toBe(true);
+  });
+  it('gets a note that says what the curve is, not "an approximation of φ"', () => {
+    const c = maskCurve(2, ['3/4', '1/2', '3/4'], null, 4, 2, 'cascade of your mask (a = 2), no sum rule');
+    const notes = cascadeNotes([c]);
+    expect(notes).toHaveLength(1);
+    expect(notes[0]).toMatch(/^No scaling function: the mask satisfies no sum rule/);
+    expect(notes[0]).toContain('its cascade does not converge');
+    expect(notes[0]).toContain('The curve is the cascade at level 4, the delta sequence refined 4 times');
+    expect(notes[0]).not.toContain('an approximation of φ');
+    expect(notes[0]).not.toContain('gives φ exactly');
+    // No kink evidence about a φ′ that does not exist.
+    expect(c.secondJump).not.toBeNull();
+    expect(kinkNote(c)).toBe('');
+    // Beside the family, dashed: the family's note stays, and the mask's names the dashed curve.
+    const both = cascadeNotes([schemeCurve(3, 3, 4, 0), { ...c, dashed: true }]);
+    expect(both[0]).toMatch(/^The cascade: the delta sequence refined L times/);
+    expect(both[1]).toContain('The dashed curve is the cascade at level 4');
+  });
+  it('keeps the approximation note for a converging mask whose φ at the integers was not found', () => {
+    const c = schemeCurve(3, 3, 4, 0);
+    expect(cascadeNotes([{ ...c, exact: false, label: 'X' }])[0]).toContain('For X φ at the integers was not found');
+  });
+});
+
+describe('overlaid arities with a mask drawn', () => {
+  it('are named, with what to do to see them', () => {
+    expect(overlayNote([], 3, 'your mask (a = 2)')).toBeNull();
+    const t = overlayNote([5, 7], 3, 'your mask (a = 2, w = 1/16)');
+    expect(t).toContain("Overlay a = 5, 7 not drawn: the overlaid arities are the 3-point family's");
+    expect(t).toContain('every view draws your mask (a = 2, w = 1/16)');
+    expect(t).toContain('untick “Draw the mask of the editor in every view”');
+  });
+});
