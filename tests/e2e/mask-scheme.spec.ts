@@ -226,6 +226,47 @@ test('the slider and the typed value move the parameter; the curve and the analy
   expect(errors).toEqual([]);
 });
 
+test('the slider’s range is in the link: Copy link, open it fresh, the range and the slider are back', async ({
+  page,
+  context,
+}) => {
+  const errors = watch(page);
+  await context.grantPermissions(['clipboard-read', 'clipboard-write']).catch(() => undefined);
+  await page.goto(`./?view=2d&lv=3&closed=1&${SQUARE}&${TENSION}&src=mask&pv=1/16`);
+  const [lo, hi] = [page.getByTestId('param-lo'), page.getByTestId('param-hi')];
+  await expect(lo).toHaveValue('-1/16');
+  await expect(hi).toHaveValue('1/4');
+  await lo.fill('0');
+  await lo.press('Enter');
+  await hi.fill('1/8');
+  await hi.press('Enter');
+  await expect.poll(() => param(page, 'pr')).toBe('0,1/8');
+  await page.getByTestId('copy-link').click();
+  const link = await page.getByTestId('share-link').inputValue();
+  expect(new URL(link).searchParams.get('pr')).toBe('0,1/8');
+  // Opened fresh: the range is the one set, with no notice, and the slider spans it.
+  const fresh = await context.newPage();
+  const freshErrors = watch(fresh);
+  await fresh.goto(link);
+  await expect(fresh.getByTestId('param-lo')).toHaveValue('0');
+  await expect(fresh.getByTestId('param-hi')).toHaveValue('1/8');
+  await expect(fresh.locator('#notices [data-testid="notice"]')).toHaveCount(0);
+  const slider = fresh.getByTestId('param-slider');
+  await slider.focus();
+  await slider.press('End');
+  await expect.poll(() => new URL(fresh.url()).searchParams.get('pv')).toBe('1/8');
+  // A range the link cannot hold is refused in the panel as the link's reader refuses it.
+  await fresh.getByTestId('param-lo').fill('1/2');
+  await fresh.getByTestId('param-lo').press('Enter');
+  await expect(fresh.getByTestId('param-control').getByTestId('notice')).toContainText('1/2 is not below 1/8');
+  // A hostile pr falls back to the default range, with a notice.
+  await fresh.goto(`./?view=2d&lv=3&closed=1&${SQUARE}&${TENSION}&src=mask&pv=1/16&pr=1/4,%3Cb%3E`);
+  await expect(fresh.locator('#notices [data-testid="notice"]')).toContainText('pr: "1/4,<b>"');
+  await expect(fresh.getByTestId('param-lo')).toHaveValue('-1/16');
+  expect(errors).toEqual([]);
+  expect(freshErrors).toEqual([]);
+});
+
 test('a tension of 1e300: no lower bound, said so; the refusal goes with it; the fitted view reloads', async ({
   page,
 }) => {

@@ -1,12 +1,14 @@
-// What the design controls ask for: draw the mask or the family, set the parameter's value, load a
-// scheme of the library. Each checks its request (the core judges the mask at the value) and either
+// What the design controls ask for: draw the mask or the family, set the parameter's value or its
+// range, load a scheme of the library. Each checks its request (the core judges the mask at the value) and either
 // applies it or returns why not; a refused request changes nothing (picture and undo history stay).
 
 import { maskErrorAt } from '../core/schemes';
 import type { Actions } from '../state/actions';
 import { maskDrawProblem as drawProblem, maskOverflowProblem, type Refusal } from '../state/budget';
-import { type AppState, drawnMask, paramValueProblem, type UserMaskSpec } from '../state/state';
+import { type AppState, drawnMask, hasParameter, paramValueProblem, type UserMaskSpec } from '../state/state';
 import { shortenNumbers } from '../ui/format';
+import { type ParameterRange, rangeKeptFor } from './parameter-range';
+import { rangeProblem } from './range-problem';
 
 const get = (actions: Actions): AppState => actions.store.get();
 
@@ -37,7 +39,21 @@ export function setParamValue(actions: Actions, text: string, opts: { live?: boo
   const overflow = s.source === 'mask' ? maskOverflowProblem(s, s.userMask, value) : null;
   const kept = s.paramValue === null ? 'The parameter keeps no value.' : `It stays ${s.paramValue}.`;
   if (overflow) return `Not used: ${overflow} ${kept}`;
-  actions.store.set({ ...s, paramValue: value }, { key: opts.live ? 'param' : undefined });
+  // A value whose default range differs keeps the range shown now (the slider must not jump).
+  const paramRange = rangeKeptFor(s, value);
+  actions.store.set({ ...s, paramValue: value, paramRange }, { key: opts.live ? 'param' : undefined });
+  return null;
+}
+
+/** Sets the range of the parameter's slider and sweep (exact texts; URL `pr`). */
+export function setParamRange(actions: Actions, range: ParameterRange): Refusal {
+  const s = get(actions);
+  if (!s.userMask || !hasParameter(s.userMask.coefficients)) return 'The mask has no parameter to give a range to.';
+  const r = { lo: range.lo.trim().replace(/^\+/, ''), hi: range.hi.trim().replace(/^\+/, '') };
+  const problem = rangeProblem(r);
+  if (problem) return `Range not changed: ${problem} (write two numbers, p/q or decimals, the first below the second).`;
+  if (s.paramRange?.lo === r.lo && s.paramRange.hi === r.hi) return null;
+  actions.store.set({ ...s, paramRange: r });
   return null;
 }
 
@@ -46,7 +62,8 @@ export function loadMask(actions: Actions, mask: UserMaskSpec, value: string | n
   const s = get(actions);
   const why = drawProblem(s, mask, value);
   if (why) return why;
-  actions.store.set({ ...s, userMask: mask, paramValue: value, source: 'mask' });
+  // The scheme's own range (the library's) replaces any range set for the mask before.
+  actions.store.set({ ...s, userMask: mask, paramValue: value, paramRange: null, source: 'mask' });
   return null;
 }
 

@@ -1,26 +1,18 @@
 // "Your scheme": whether the views draw the family or the editor's mask, the mask's parameter
 // (slider and exact value), its smoothness against the parameter, and the library of schemes.
 
-import { type LibraryScheme, schemeLibrary } from '../core/library';
+import type { LibraryScheme } from '../core/library';
 import type { Actions } from '../state/actions';
 import { maskName } from '../state/mask-name';
 import { type AppState, drawnMask, type UserMaskSpec } from '../state/state';
 import type { Store } from '../state/store';
 import { h, NoticeSlot, setProp, setText } from '../ui/dom';
-import { setSource } from './design-actions';
+import { setParamRange, setSource } from './design-actions';
 import { LibrarySection } from './library-section';
-import { libraryMatch, type ParameterRange, rangeFor, referencesFor } from './parameter-range';
+import { libraryMatch, libraryOrNone, type ParameterRange, referencesFor, shownRange } from './parameter-range';
 import { ParameterSection } from './parameter-section';
 import { SweepSection } from './sweep/sweep-section';
 import './design.css';
-
-function library(): LibraryScheme[] {
-  try {
-    return schemeLibrary();
-  } catch {
-    return [];
-  }
-}
 
 export class DesignPanel {
   readonly el: HTMLElement;
@@ -29,27 +21,18 @@ export class DesignPanel {
   private readonly notice: NoticeSlot;
   private readonly parameter: ParameterSection;
   private readonly sweep: SweepSection;
-  private range: ParameterRange;
-  private match: LibraryScheme | undefined;
-  private shownMask: UserMaskSpec | null | undefined = undefined;
+  /** The library scheme the typed mask is (its published values are marked on the sweep), by mask. */
+  private match: { mask: UserMaskSpec | null; scheme: LibraryScheme | undefined } = { mask: null, scheme: undefined };
 
-  constructor(store: Store, actions: Actions) {
+  constructor(
+    private readonly store: Store,
+    actions: Actions,
+  ) {
     const s = store.get();
-    this.match = s.userMask ? libraryMatch(s.userMask, library()) : undefined;
-    this.range = rangeFor(this.match, s.paramValue);
-    this.parameter = new ParameterSection(
-      actions,
-      () => this.range,
-      (r) => {
-        this.range = r;
-        this.update(store.get());
-      },
-    );
-    this.sweep = new SweepSection(
-      actions,
-      () => this.range,
-      () => referencesFor(this.match),
-    );
+    // The range is the state's (a link carries it): the one set, or the mask's default.
+    const range = (): ParameterRange => shownRange(this.store.get());
+    this.parameter = new ParameterSection(actions, range, (r) => setParamRange(actions, r));
+    this.sweep = new SweepSection(actions, range, () => referencesFor(this.libraryScheme(this.store.get())));
     this.draw.addEventListener('change', () => {
       const why = setSource(actions, this.draw.checked ? 'mask' : 'family');
       this.notice.set(why);
@@ -65,26 +48,23 @@ export class DesignPanel {
       this.sweep.el,
     );
     this.notice = new NoticeSlot(yours);
-    const lib = new LibrarySection(actions, (p) => {
-      this.match = p;
-      if (p.parameter) this.range = { lo: p.parameter.low, hi: p.parameter.high };
-      this.update(store.get());
-    });
+    // A scheme loaded from the library brings its range with it (loadMask clears the one set).
+    const lib = new LibrarySection(actions, () => this.update(store.get()));
     this.el = h('div', { class: 'design-panel' }, yours, lib.el);
     store.subscribe((st) => this.update(st));
     this.update(s);
   }
 
-  update(s: AppState): void {
-    if (s.userMask !== this.shownMask) {
-      const first = this.shownMask === undefined;
-      this.shownMask = s.userMask;
-      const match = s.userMask ? libraryMatch(s.userMask, library()) : undefined;
-      if (!first && match !== this.match) {
-        this.match = match;
-        this.range = rangeFor(match, s.paramValue);
-      }
+  /** The library scheme the state's mask is, if any (looked up once per mask). */
+  private libraryScheme(s: AppState): LibraryScheme | undefined {
+    if (s.userMask !== this.match.mask) {
+      const scheme = s.userMask ? libraryMatch(s.userMask, libraryOrNone()) : undefined;
+      this.match = { mask: s.userMask, scheme };
     }
+    return this.match.scheme;
+  }
+
+  update(s: AppState): void {
     this.draw.checked = s.source === 'mask' && s.userMask !== null;
     setProp(this.draw, 'disabled', s.userMask === null);
     const mask = drawnMask(s);

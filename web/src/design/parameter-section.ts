@@ -1,13 +1,13 @@
 // The shape parameter's controls: a slider over the range and the value typed exactly. The slider's
 // steps are exact (1000 equal steps of the range), so that it lands on 1/16 in [-1/16, 1/4].
 
-import type { Actions } from '../state/actions';
+import type { Actions, Refusal } from '../state/actions';
 import type { AppState } from '../state/state';
 import { maskParameter, paramValueProblem } from '../state/state';
 import { h, NoticeSlot, setProp, setText } from '../ui/dom';
 import { setParamValue } from './design-actions';
 import { type ParameterRange, readRange } from './parameter-range';
-import { add, compare, rationalText, readRational, scale, sub, toNumber } from './sweep/rational';
+import { add, rationalText, readRational, scale, sub, toNumber } from './sweep/rational';
 
 /** Steps of the slider across the range. */
 const SLIDER_STEPS = 1000;
@@ -24,7 +24,7 @@ export class ParameterSection {
   constructor(
     private readonly actions: Actions,
     private readonly range: () => ParameterRange,
-    onRange: (r: ParameterRange) => void,
+    onRange: (r: ParameterRange) => Refusal,
   ) {
     this.slider = h('input', {
       type: 'range',
@@ -47,17 +47,9 @@ export class ParameterSection {
     this.valueIn.addEventListener('keydown', (e) => {
       if (e.key === 'Enter') this.typed();
     });
+    // The range is the state's (URL `pr`): the action judges it as the link's reader does.
     for (const input of [this.loIn, this.hiIn])
-      input.addEventListener('change', () => {
-        const r = { lo: this.loIn.value.trim(), hi: this.hiIn.value.trim() };
-        const read = readRange(r);
-        if (!read || compare(read.lo, read.hi) >= 0) {
-          this.notice.set('The range needs two numbers, the first below the second (p/q or decimals).');
-          return;
-        }
-        this.notice.set(null);
-        onRange(r);
-      });
+      input.addEventListener('change', () => this.notice.set(onRange({ lo: this.loIn.value, hi: this.hiIn.value })));
     this.el = h(
       'div',
       { class: 'param-control', 'data-testid': 'param-control', hidden: true },

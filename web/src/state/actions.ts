@@ -11,6 +11,7 @@ import {
   drawnMask,
   type Fig3,
   type Hidden,
+  hasParameter,
   MAX_LEVELS,
   type Shape,
   type Story,
@@ -145,14 +146,18 @@ export class Actions {
    * nothing. Cleared, the views draw the family again. While they draw the typed mask, a new one
    * must keep the 2D picture within the budget.
    */
-  setMask(mask: UserMaskSpec | null, paramValue: string | null): Refusal {
+  setMask(mask: UserMaskSpec | null, value: string | null): Refusal {
     const s = this.s;
+    // A mask without a parameter has no value and no range for it (a link could not carry them).
+    const param = mask !== null && hasParameter(mask.coefficients);
+    const paramValue = param ? value : null;
     if (sameMask(mask, s.userMask) && paramValue === s.paramValue) return null;
     if (mask && s.source === 'mask') {
       const budget = budgetProblem(s.shapes, mask.arity, s.levels, s.closed);
       if (budget) return `Every view draws your mask: ${budget}`;
     }
-    this.store.set({ ...s, userMask: mask, paramValue, source: mask ? s.source : 'family' });
+    const paramRange = param ? s.paramRange : null;
+    this.store.set({ ...s, userMask: mask, paramValue, paramRange, source: mask ? s.source : 'family' });
     return null;
   }
 

@@ -16,9 +16,27 @@ export interface MaskSchemeSlice {
    * (a mask without a parameter, or one whose value was not given: the core then names it).
    */
   readonly paramValue: string | null;
+  /**
+   * The range the parameter's slider spans and its sweep covers (URL `pr`), exact texts, or null:
+   * the default for the mask (the library's range for one of its schemes, else one holding the
+   * value). Set only while the mask has a parameter (the actions clear it with one that has none).
+   */
+  readonly paramRange: ParamRange | null;
 }
 
-export const DEFAULT_MASK_SCHEME: MaskSchemeSlice = { source: 'family', paramValue: null };
+/** A range of the parameter: two exact texts, `lo` below `hi`. */
+export interface ParamRange {
+  readonly lo: string;
+  readonly hi: string;
+}
+
+export const DEFAULT_MASK_SCHEME: MaskSchemeSlice = { source: 'family', paramValue: null, paramRange: null };
+
+/** Whether the mask has a shape parameter (one name; a mask with two is the core's to refuse). */
+export function hasParameter(coefficients: readonly string[]): boolean {
+  const p = maskParameter(coefficients);
+  return p.ok && p.value !== null;
+}
 
 /** Longest parameter value read (the core refuses values whose substitution grows too large). */
 export const MAX_PARAM_VALUE_LENGTH = 100;

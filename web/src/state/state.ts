@@ -29,8 +29,8 @@ export const DEFAULT_STATE: AppState = {
 
 /**
  * The part of the state that undo/redo covers (the document): everything but the view, the view
- * box, the 3D camera, the scaling view's settings (the typed mask is the document's) and the
- * classroom's.
+ * box, the 3D camera, the scaling view's settings (the typed mask is the document's, with its
+ * parameter's value and range) and the classroom's.
  */
 export const DOC_KEYS = [
   'points',
@@ -50,6 +50,7 @@ export const DOC_KEYS = [
   'controlPoints3d',
   'source',
   'paramValue',
+  'paramRange',
   'userMask',
 ] as const satisfies readonly (keyof AppState)[];
 export type DocKey = (typeof DOC_KEYS)[number];

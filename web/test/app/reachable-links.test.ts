@@ -10,6 +10,7 @@ import { initSync } from '../../../core-rs/pkg/asub.js';
 import { readArity, readCoefficients, readFirst } from '../../src/analysis/mask-input';
 import { linkOf, readLink, SERVER_LIMIT } from '../../src/app/link';
 import { maskError, schemeOf } from '../../src/core/schemes';
+import { setParamRange, setParamValue } from '../../src/design/design-actions';
 import { fitBox, viewBoxOfView } from '../../src/draw/fit';
 import { scene2dFromState } from '../../src/export/from-state';
 import { addPoint, bounds, deletePoint, movePoint } from '../../src/playground/editor';
@@ -184,6 +185,19 @@ const otherMoves: fc.Arbitrary<Move>[] = [
       const spec = { arity: arity.value, coefficients: coefficients.value, first: first.value };
       if (maskError(spec) === null) app.actions.setMask(spec, s(app).paramValue);
     }),
+  // A mask with a parameter (the library's tension mask, and one of the user's own), its value and
+  // its range as the design panel sets them (a value may pin the range it had: the link says so).
+  fc
+    .constantFrom(['-w', '0', '1/2+w', '1', '1/2+w', '0', '-w'], ['-t/2', '1/2+t', '1/2+t', '-t/2'])
+    .map((coefficients) => (app: App) => void app.actions.setMask({ arity: 2, coefficients, first: null }, '1/16')),
+  fc
+    .constantFrom('1/16', '5', '-0.3', '1e3', '0.25', 'x', '-40')
+    .map((v) => (app: App) => void setParamValue(app.actions, v)),
+  fc.constantFrom(['0', '1/8'], ['-2', '3.5'], ['1', '0'], ['1e-3', '2e-3'], [' 0', '+1']).map(
+    ([lo, hi]) =>
+      (app: App) =>
+        void setParamRange(app.actions, { lo, hi }),
+  ),
   fc.constantFrom(...VIEWS).map((view) => (app: App) => void app.actions.setView(view)),
   // A shared link's embed flag and locks (the Share dialog writes them in LOCKABLE's order).
   fc.tuple(fc.boolean(), fc.subarray([...LOCKABLE])).map(([embed, lock]) => (app: App) => {

@@ -121,8 +121,21 @@ const state: fc.Arbitrary<AppState> = fc
       ),
       { nil: null },
     ),
+    // The parameter's range: two exact texts, the first below the second.
+    pr: fc.option(
+      fc.oneof(
+        fc
+          .tuple(fc.integer({ min: -99, max: 99 }), fc.integer({ min: 1, max: 99 }), fc.integer({ min: 1, max: 999 }))
+          .map(([p, d, q]) => ({ lo: `${p}/${q}`, hi: `${p + d}/${q}` })),
+        fc
+          .tuple(fc.integer({ min: -9999, max: 9999 }), fc.integer({ min: 1, max: 9999 }))
+          .map(([i, d]) => ({ lo: `${i / 1000}`, hi: `${(i + d) / 1000}` })),
+        fc.constant({ lo: '-1/16', hi: '1e-1' }),
+      ),
+      { nil: null },
+    ),
   })
-  .map(({ scheme: [points, arity], fig3, cp, sa, story, drawMask, pv, ...rest }) => {
+  .map(({ scheme: [points, arity], fig3, cp, sa, story, drawMask, pv, pr, ...rest }) => {
     const scalingArities = sa.filter((x) => schemeProblem(points, x) === null).sort((x, y) => x - y);
     // Edited 3D control points come with their own count n.
     const controlPoints3d = cp ? cp.flat() : null;
@@ -148,7 +161,11 @@ const state: fc.Arbitrary<AppState> = fc
         : null;
     const hasParameter = rest.userMask?.coefficients.some((c) => c.includes('w')) ?? false;
     const paramValue = hasParameter ? pv : null;
-    return { ...rest, points, arity, levels, fig3: f, controlPoints3d, scalingArities, source, paramValue, story: st };
+    const paramRange = hasParameter ? pr : null;
+    return {
+      ...rest,
+      ...{ points, arity, levels, fig3: f, controlPoints3d, scalingArities, source, paramValue, paramRange, story: st },
+    };
   });
 
 describe('URL codec', () => {

@@ -3,7 +3,9 @@ import { readFileSync } from 'node:fs';
 import { fileURLToPath } from 'node:url';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { initSync } from '../../../core-rs/pkg/asub.js';
-import { setParamValue, setSource } from '../../src/design/design-actions';
+import { encode, parse } from '../../src/app/url-state';
+import { loadMask, setParamRange, setParamValue, setSource } from '../../src/design/design-actions';
+import { shownRange } from '../../src/design/parameter-range';
 import { Actions } from '../../src/state/actions';
 import { pinLocked } from '../../src/state/locks';
 import { type AppState, DEFAULT_STATE } from '../../src/state/state';
@@ -117,5 +119,61 @@ describe('the parameter value', () => {
     // ...and drawing it then is refused, saying why.
     expect(setSource(actions, 'mask')).toMatch(/^At w = 1e308 the mask's weights are too large/);
     expect(store.get().source).toBe('family');
+  });
+});
+
+describe('the parameter range', () => {
+  const tension = { arity: 2, coefficients: ['-w', '0', '1/2+w', '1', '1/2+w', '0', '-w'], first: -3 };
+  // A parametric mask that is not in the library: its default range holds its value.
+  const own = { arity: 2, coefficients: ['-t', '0', '1/2+t', '1', '1/2+t', '0', '-t'], first: -3 };
+
+  it('is the library scheme’s by default, and a range set is an edit that the link carries', () => {
+    const { store, actions } = setup({ userMask: tension, paramValue: '1/16' });
+    expect(shownRange(store.get())).toEqual({ lo: '-1/16', hi: '1/4' });
+    expect(setParamRange(actions, { lo: ' 0 ', hi: '+1/8' })).toBeNull();
+    expect(store.get().paramRange).toEqual({ lo: '0', hi: '1/8' });
+    expect(shownRange(store.get())).toEqual({ lo: '0', hi: '1/8' });
+    const back = parse(encode(store.get()));
+    expect(encode(store.get())).toContain('pr=0,1/8');
+    expect(back.ignored).toEqual([]);
+    expect(back.state.paramRange).toEqual({ lo: '0', hi: '1/8' });
+    expect(actions.undo()).toBe(true);
+    expect(store.get().paramRange).toBeNull();
+  });
+
+  it('refuses what the link would refuse, changing nothing', () => {
+    const { store, actions } = setup({ userMask: tension, paramValue: '1/16' });
+    const before = store.get();
+    expect(setParamRange(actions, { lo: '1/4', hi: '0' })).toMatch(/^Range not changed: 1\/4 is not below 0/);
+    expect(setParamRange(actions, { lo: '1', hi: '1.0' })).toMatch(/1 is not below 1\.0/);
+    expect(setParamRange(actions, { lo: 'x', hi: '1' })).toMatch(/its first end "x": character 1/);
+    // readRational takes "2.5e3" as a denominator, the link's reader does not: refused alike.
+    expect(setParamRange(actions, { lo: '0', hi: '1/2.5e3' })).toMatch(/its second end/);
+    expect(setParamRange(setup({ userMask: CHAIKIN }).actions, { lo: '0', hi: '1' })).toMatch(/no parameter/);
+    expect(store.get()).toBe(before);
+  });
+
+  it('keeps the range shown when a new value would move the default (no jump, and the link says it)', () => {
+    const { store, actions } = setup({ userMask: own, paramValue: '5' });
+    // The default for 5 holds it: [0, 10].
+    expect(shownRange(store.get())).toEqual({ lo: '0', hi: '10' });
+    expect(setParamValue(actions, '1/4')).toBeNull();
+    expect(store.get().paramRange).toEqual({ lo: '0', hi: '10' });
+    expect(parse(encode(store.get())).state.paramRange).toEqual({ lo: '0', hi: '10' });
+    // A value whose default is the same pins nothing.
+    const lib = setup({ userMask: tension, paramValue: '1/16' });
+    expect(setParamValue(lib.actions, '1/8')).toBeNull();
+    expect(lib.store.get().paramRange).toBeNull();
+  });
+
+  it('goes with a mask that has no parameter, and a library scheme brings its own', () => {
+    const { store, actions } = setup({ userMask: tension, paramValue: '1/16', paramRange: { lo: '0', hi: '1' } });
+    expect(actions.setMask(CHAIKIN, null)).toBeNull();
+    expect(store.get().paramRange).toBeNull();
+    const kept = setup({ userMask: tension, paramValue: '1/16', paramRange: { lo: '0', hi: '1' } });
+    expect(kept.actions.setMask(own, '1/16')).toBeNull();
+    expect(kept.store.get().paramRange).toEqual({ lo: '0', hi: '1' });
+    expect(loadMask(kept.actions, tension, '1/16')).toBeNull();
+    expect(kept.store.get().paramRange).toBeNull();
   });
 });

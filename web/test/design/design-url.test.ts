@@ -71,6 +71,41 @@ describe('src and pv in the link', () => {
   });
 });
 
+describe('pr, the range of the parameter, in the link', () => {
+  it('round-trips exact ends', () => {
+    const p = parse(`?${TENSION}&src=mask&pv=1/16&pr=0,1/8`);
+    expect(p.ignored).toEqual([]);
+    expect(p.state.paramRange).toEqual({ lo: '0', hi: '1/8' });
+    expect(encode(p.state)).toContain('pr=0,1/8');
+    expect(parse(encode(p.state)).state).toEqual(p.state);
+    // Decimals and e-notation are exact texts too; a hand-written + (a space) is dropped.
+    const q = parse(`?${TENSION}&pv=0.05&pr=-1e-2,+0.25`);
+    expect(q.ignored).toEqual([]);
+    expect(q.state.paramRange).toEqual({ lo: '-1e-2', hi: '0.25' });
+    expect(encode(DEFAULT_STATE)).not.toContain('pr=');
+  });
+  it('falls back to the default range, saying why, for a hostile or meaningless range', () => {
+    const cases: [string, RegExp][] = [
+      ['pr=1/4,0', /^pr: "1\/4,0": 1\/4 is not below 0; using the default range$/],
+      ['pr=1,1.0', /1 is not below 1\.0/],
+      ['pr=0', /write the two ends of the range as lo,hi/],
+      ['pr=0,1,2', /write the two ends/],
+      ['pr=0,1/0', /its second end "1\/0": the value divides by zero/],
+      ['pr=%3Cb%3E,1', /its first end "<b>": character 1/],
+      [`pr=0,${'9'.repeat(200)}`, /longer than 100 characters/],
+      ['pr=%00,1', /^pr: "\uFFFD,1"/],
+    ];
+    for (const [q, why] of cases) {
+      const p = parse(`?${TENSION}&src=mask&pv=1/16&${q}`);
+      expect(p.state.paramRange).toBeNull();
+      expect(p.state.paramValue).toBe('1/16');
+      expect(p.ignored).toEqual([expect.stringMatching(why)]);
+    }
+    expect(parse('?pr=0,1').ignored).toEqual(['pr: no mask (um) to go with it']);
+    expect(parse('?um=1,1&ua=2&pr=0,1').ignored).toEqual(['pr: the mask has no parameter']);
+  });
+});
+
 describe('the parameter of a typed mask', () => {
   it('is the one name used', () => {
     expect(maskParameter(['-w', '0', '1/2+w'])).toEqual({ ok: true, value: 'w' });
