@@ -16,8 +16,8 @@ export const LOCKED_FIELDS: Record<Lockable, readonly (keyof AppState)[]> = {
   compare: ['compare'],
   view: ['view'],
   preset: ['curve'],
-  // The typed mask, whether it is drawn, and its parameter's value.
-  mask: ['userMask', 'source', 'paramValue'],
+  // The typed mask, whether it is drawn, and its parameter's value and range.
+  mask: ['userMask', 'source', 'paramValue', 'paramRange'],
 };
 
 /** What each lock means, for the Share panel. */

@@ -177,3 +177,13 @@ describe('the parameter range', () => {
     expect(kept.store.get().paramRange).toBeNull();
   });
 });
+
+describe('the parameter range under lock=mask', () => {
+  it('is pinned with the mask and its value', () => {
+    const tension = { arity: 2, coefficients: ['-w', '0', '1/2+w', '1', '1/2+w', '0', '-w'], first: -3 };
+    const { store, actions } = setup({ userMask: tension, paramValue: '1/16', lock: ['mask'] });
+    const before = store.get();
+    setParamRange(actions, { lo: '0', hi: '1/8' });
+    expect(store.get()).toBe(before);
+  });
+});
