@@ -15,7 +15,7 @@ export interface DocPart {
 
 export const DOC_PARTS: readonly DocPart[] = [
   { name: 'the scheme', keys: ['points', 'arity'], views: VIEWS },
-  { name: 'your mask', keys: ['source', 'userMask', 'paramValue'], views: VIEWS },
+  { name: 'your mask', keys: ['source', 'userMask', 'paramValue', 'paramRange'], views: VIEWS },
   { name: 'the level', keys: ['levels'], views: ['2d', 'scaling'] },
   { name: 'the 2D control points', keys: ['shapes'], views: ['2d'] },
   { name: 'open or closed polygons', keys: ['closed'], views: ['2d'] },
