@@ -472,26 +472,20 @@ test('the sweep of the 4-point scheme shows its C^1 range and the published boun
   expect(fraction(upper!.high)).toBeGreaterThan(0.19272);
   expect(fraction(upper!.high) - fraction(upper!.low)).toBeLessThanOrEqual(1e-4);
   expect(upper!.proven).toBe('true');
-  // Near 0 only the proof of C^1 starts (the scheme is C^1 for every 0 < w < w*): not a class boundary.
+  // At 0 (the hat function, C^0, not C^1) the class changes too, and that is proven as well: the
+  // scheme is C^1 for every 0 < w < w*, and the core proves it from the first bisection step above 0.
   const start = boundaries.find((b) => fraction(b.high) < 0.01);
-  expect(start?.proven).toBe('false');
+  expect([start?.low, start?.proven]).toEqual(['0', 'true']);
   const items = page.getByTestId('sweep-boundaries').locator('li');
   await expect(items).toHaveCount(2);
-  await expect(items.and(page.locator('[data-proven="false"]'))).toHaveText(
-    new RegExp(
-      `^C¹ proven from ${start!.high}; below it, C¹ is neither proven nor refuted \\(at ${start!.low}: Hölder`,
-    ),
-  );
-  await expect(items.and(page.locator('[data-proven="true"]'))).toHaveText(/^C¹ \| C⁰ between /);
-  await expect(page.getByTestId('sweep-status')).toContainText(
-    '1 proven class boundary, 1 where only what the analysis proves',
-  );
+  await expect(items.and(page.locator('[data-proven="true"]'))).toHaveCount(2);
+  await expect(items.first()).toHaveText(/^C⁰ \| C¹ between 0 and /);
+  await expect(items.nth(1)).toHaveText(/^C¹ \| C⁰ between /);
+  await expect(page.getByTestId('sweep-status')).toContainText('2 class boundaries located');
   const c1 = (await regions(page)).filter(([c]) => c === 1);
   expect(c1.length).toBeGreaterThan(0);
   expect(Math.max(...c1.map(([, , to]) => to))).toBeCloseTo(0.19273, 3);
-  // The values between 0 (the hat function, C^0, not C^1, as every w < 0 here) and that proof are
-  // shaded open, not C^0.
-  expect(await regionKinds(page)).toEqual(['0 settled', '0 open', '1 settled', '0 settled']);
+  expect(await regionKinds(page)).toEqual(['0 settled', '1 settled', '0 settled']);
   await expect(page.getByTestId('sweep-reference')).toHaveCount(2);
   await expect(page.getByTestId('sweep-reference').nth(1)).toHaveAttribute('data-x', '0.19273');
   // A click on the plot sets the parameter.

@@ -10,7 +10,6 @@ import { classKind } from '../../src/design/sweep/sweep-class';
 import { classRegions } from '../../src/design/sweep/sweep-plot';
 import { pointOfAnalysis, pointOfSmoothness } from '../../src/design/sweep/sweep-point';
 import { runSweep } from '../../src/design/sweep/sweep-run';
-import { boundaryText } from '../../src/design/sweep/sweep-text';
 
 const root = fileURLToPath(new URL('../../../', import.meta.url));
 beforeAll(() => {
@@ -62,28 +61,22 @@ describe('the sweep over the core', () => {
     expect(p.continuity).toBe(-1);
     expect(p.error).toMatch(/sum/);
   });
-  it('near w = 0 says where the proof of C^1 ends, not a class boundary; at w* the class boundary is proven', () => {
-    // C^1 for every 0 < w < 0.19273 (Dyn, Gregory and Levin 1987; Hechler, Mößner and Reif 2009), but
-    // as w -> 0+ the bounds bracket 1 and the core proves C^1 only from about 3/5120.
+  it('proves both class changes of the 4-point scheme: at w = 0 and at w*', () => {
+    // C^1 for every 0 < w < 0.19273 (Dyn, Gregory and Levin 1987; Hechler, Mößner and Reif 2009), C^0
+    // at w = 0 (linear interpolation): the core proves C^1 from the first bisection step above 0.
     const spec = { arity: 2, coefficients: ['-w', '0', '1/2+w', '1', '1/2+w', '0', '-w'], first: -3 };
     const analyse = (value: string) => pointOfSmoothness(() => smoothnessAt(spec, value, '1/16'));
     const { points, boundaries } = runSweep(analyse, readRational('0')!, readRational('1/4')!, 21);
     expect(boundaries.map((b) => [b.below, b.above, b.proven])).toEqual([
-      [0, 1, false],
+      [0, 1, true],
       [1, 0, true],
     ]);
     const [start, end] = boundaries;
-    expect(start.highX).toBeLessThan(0.001);
-    // The open side: "C^0, not C^2", bounds around 1, the search's whole work used.
-    expect([classKind(start.atLow), start.atLow.notContinuity, start.atLow.workLimited]).toEqual(['open', 2, true]);
-    expect(start.atLow.holderLower!).toBeLessThan(1);
-    expect(start.atLow.holderUpper!).toBeGreaterThan(1);
-    expect(boundaryText(start)).toMatch(/^C¹ proven from \S+; below it, C¹ is neither proven nor refuted \(at /);
+    expect([start.lowX, start.highX < 1e-4]).toEqual([0, true]);
     // Both sides of w* settled: "C^1, not C^2" and "C^0, not C^1".
     expect([classKind(end.atLow), classKind(end.atHigh), end.atHigh.notContinuity]).toEqual(['settled', 'settled', 1]);
     const plot = { lo: 0, hi: 0.25, points, boundaries, references: [], current: null, name: 'w' };
-    const kinds = classRegions(plot).map((r) => `${r.continuity} ${r.kind}`);
-    expect(kinds).toEqual(['0 settled', '0 open', '1 settled', '0 settled']);
+    expect(classRegions(plot).map((r) => `${r.continuity} ${r.kind}`)).toEqual(['0 settled', '1 settled', '0 settled']);
   });
   it('reports both ends of the C^2 range (1/15, 1/9) of the ternary 4-point family as proven', () => {
     const spec = {

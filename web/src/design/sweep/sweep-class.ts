@@ -1,9 +1,10 @@
 // What one value's analysis settles, and whether a change of the certified class between two values
 // is a change of the class itself. The certified class is the largest m with C^m proven; where the
-// Hölder bounds bracket an integer (the 4-point scheme as w -> 0+: [0.9927, 1.0028] at w = 1/2048,
-// the search having used its whole work) C^(m+1) is neither proven nor refuted, and the place where
-// its proof starts is a limit of the analysis, not a class boundary: that scheme is C^1 for every
-// 0 < w < 0.19273 (Dyn, Gregory and Levin 1987; Hechler, Mößner and Reif 2009).
+// Hölder bounds bracket an integer (the search used its whole work, or the bound is within rounding
+// of it: the mask w*1e-399, 1, 1-w*1e-399 just below w = 1e399) C^(m+1), or C^m, is neither proven
+// nor refuted, and the place where its proof starts or ends is a limit of the analysis, not a class
+// boundary. (The 4-point scheme near w = 0 was such a place, [0.9927, 1.0028] at w = 1/2048, until
+// the difference scheme was restricted in a well-conditioned basis: C^1 is proven there now.)
 
 /** What a point needs for this: the core's `continuity`, `not_continuity` and error. */
 export interface ClassFacts {

@@ -56,7 +56,8 @@ const bracket = (b: SweepBoundary): string =>
  * A located change of the certified class in words: "C¹ | C⁰ between 3157/16384 and 1579/8192
  * (…)" for a proven class boundary; else where the proof of C^m ends and what is open beyond it,
  * "C¹ proven from 3/5120; below it, C¹ is neither proven nor refuted (at 1/2048: Hölder bounds
- * [0.9927, 1.0028]; …): where the proof ends, not a class boundary, between 1/2048 and 3/5120 (…)".
+ * [0.9927, 1.0028]; …): where the proof ends, not a class boundary, between 1/2048 and 3/5120 (…)"
+ * (the 4-point scheme near 0, as an earlier core's bounds left it).
  */
 export function boundaryText(b: SweepBoundary): string {
   if (b.proven) return `${sideWord(b.atLow)} | ${sideWord(b.atHigh)} between ${b.low} and ${b.high} ${bracket(b)}`;
