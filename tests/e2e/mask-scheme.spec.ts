@@ -267,18 +267,17 @@ test('the slider’s range is in the link: Copy link, open it fresh, the range a
   expect(freshErrors).toEqual([]);
 });
 
-test('a tension of 1e300: no lower bound, said so; the refusal goes with it; the fitted view reloads', async ({
-  page,
-}) => {
-  // Its analysis has no finite lower Hölder bound (null in the JSON), which threw in the panel and
-  // left the previous value's rows or "Computing…"; level 1 reaches 4e300, which the fit wrote
+test('a tension of 1e300: its bounds shown; the refusal goes with it; the fitted view reloads', async ({ page }) => {
+  // Its analysis once had no finite lower Hölder bound (null in the JSON: the panel's words for it are
+  // unit-tested), which threw in the panel and left the previous value's rows or "Computing…"; the
+  // difference scheme's restriction in a well-conditioned basis now bounds it by about -999.39, a
+  // certified if useless lower bound (as w grows the scheme leaves C^0). Level 1 reaches 4e300, which the fit wrote
   // into the link's view box, beyond what a link may hold. Level 1 is the most the core refines at
   // this value (a link at level 4 draws the family: see the next test).
   const errors = watch(page);
   await page.goto(`./?view=2d&lv=1&closed=1&${SQUARE}&${TENSION}&src=mask&pv=1e300`);
   const panel = page.getByTestId('smoothness');
-  await expect(panel.locator('[data-fact="holder"]')).toHaveText(/^≤ .* \(no finite lower bound\)$/);
-  await expect(panel.locator('[data-fact="tightness"]')).toContainText('not finite');
+  await expect(panel.locator('[data-fact="holder"]')).toHaveText(/^\[[−-]999\.\d+, 2\]$/);
   await expect(refined(page)).toHaveAttribute('data-point-count', String(4 * 2));
   const box = (param(page, 'vb') ?? '').split(',').map(Number);
   expect(box.length === 4 && box.every((x) => Math.abs(x) <= 1e12)).toBe(true);

@@ -131,7 +131,7 @@ describe('the JSON interfaces of the package README', () => {
       ['AnalysisReport', analysis(() => new w.UserMask(2, ['1/4', '3/4', '3/4', '1/4']))],
       ['AnalysisReport', analysis(() => at('1/16'))],
       // Bounds that overflow (null), and a value beyond the range of a number.
-      ['AnalysisReport', analysis(() => at('1e300'))],
+      ['AnalysisReport', analysis(() => at('1e308'))],
       ['AnalysisReport', analysis(() => at('1e400'))],
       ['AnalysisReport', analysis(() => new w.UserMask(2, d4, 0))],
       // No sum rule: no smoothness at all; then a window too wide for the analysis.
@@ -174,9 +174,9 @@ describe('the JSON interfaces of the package README', () => {
     ).toEqual([]);
   }, 60_000);
 
-  it('a number that is not finite is null, as the README says (the 4-point scheme at w = 1e300)', () => {
+  it('a number that is not finite is null, as the README says (the 4-point scheme at w = 1e308)', () => {
     const blown = JSON.parse(samples[4][1]);
-    expect(blown.parameter.value_f64).toBe(1e300);
+    expect(blown.parameter.value_f64).toBe(1e308);
     expect(blown.holder.lower).toBeNull();
     expect(JSON.parse(samples[5][1]).parameter.value_f64, 'w = 1e400 is beyond a number').toBeNull();
   });
