@@ -165,6 +165,23 @@ test('a mask with no sum rule: the plot is its cascade at level L, not φ, and s
   expect(errors).toEqual([]);
 });
 
+test('a mask whose scaling values overflow is not plotted: the scaling view says why', async ({ page }) => {
+  // At w = 1e300 the cascade passes the doubles at level 2: the core refuses the values (they came
+  // back as Infinity and NaN), and the view notes the refusal instead of a curve.
+  const errors = watch(page);
+  // One level of the 2D picture is the most the core refines at this value (see the 2D test below).
+  await page.goto(`./?view=scaling&lv=1&closed=1&${SQUARE}&${TENSION}&src=mask&pv=1e300`);
+  const plot = page.getByTestId('scaling-plot');
+  await expect(plot).toHaveAttribute('data-curves', '1');
+  await page.getByTestId('scaling-level').fill('3');
+  await page.getByTestId('scaling-level').dispatchEvent('change');
+  await expect(plot).toHaveAttribute('data-curves', '0');
+  await expect(page.locator('.scaling-note').first()).toHaveText(
+    /^Your mask: scaling function out of range: its values overflow the doubles at level 2 of \d+: .*too large/,
+  );
+  expect(errors).toEqual([]);
+});
+
 test("the scaling plot names the drawn mask as the scheme panel does, not the family's N", async ({ page }) => {
   const errors = watch(page);
   // The family is the 5-point scheme; the mask drawn instead is binary, with w = 1/16.

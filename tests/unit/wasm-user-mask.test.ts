@@ -43,6 +43,28 @@ describe('UserMask', () => {
     family.free();
   });
 
+  it('refuses scaling values past the doubles, as refine refuses the points', () => {
+    // A tension of 1e300: level 1 is the mask itself; level 2 would hold 1e600, which was returned
+    // as -Infinity, NaN, Infinity while scalingExact() said the values were phi's.
+    const huge = new wasm.UserMask(2, TENSION, undefined, '1e300');
+    expect(huge.scalingExact()).toBe(true);
+    expect(Array.from(huge.scalingFunction(1)).every(Number.isFinite)).toBe(true);
+    const overflow = /^scaling function out of range: its values overflow the doubles at level 2 of 3: .*too large/;
+    expect(() => huge.scalingFunction(3)).toThrow(overflow);
+    // The grid needs no values; the derivatives need them, so they cannot be made either.
+    expect(Array.from(huge.scalingGrid(3))).toEqual([-21, 8, 43]);
+    huge.free();
+    // 1e400 is beyond the doubles: its weight is Infinity (exact in coefficients()), refused from level 1.
+    const beyond = new wasm.UserMask(2, TENSION, undefined, '1e400');
+    expect(beyond.weights()[0]).toBe(-Infinity);
+    expect(beyond.coefficients()[0]).toBe(`-1${'0'.repeat(400)}`);
+    expect(() => beyond.scalingFunction(1)).toThrow(/at level 1 of 1/);
+    expect(Array.from(beyond.scalingFunction(0))).toEqual([1]);
+    // The object stays usable after a refusal.
+    expect(beyond.arity()).toBe(2);
+    beyond.free();
+  });
+
   it('checkRefine refuses what refine refuses, without refining, and counts what it would make', () => {
     const square = new Float64Array([0, 0, 1, 0, 1, 1, 0, 1]);
     const tame = new wasm.UserMask(2, TENSION, undefined, '1/16');

@@ -125,7 +125,8 @@ pub fn scaling_function(mask: &Mask, levels: u32) -> Result<ScalingFunction> {
 }
 
 /// `phi` at `i / a^L` by `L` levels of the cascade, convolved with `phi` at the integers (see
-/// the module's documentation); refuses, before allocating, more than `budget` values.
+/// the module's documentation); refuses, before allocating, more than `budget` values, and
+/// values that overflow the doubles (a mask of huge weights: see [`finite`]).
 pub fn scaling_function_with_budget(mask: &Mask, levels: u32, budget: u64) -> Result<ScalingFunction> {
     let (j0, at_integers, exact) = integers(mask);
     let count = count_with(mask, levels, &at_integers);
@@ -137,7 +138,7 @@ pub fn scaling_function_with_budget(mask: &Mask, levels: u32, budget: u64) -> Re
     let p = mask.coefficients_f64();
     let mut values = vec![1.0];
     let mut first = 0i64;
-    for _ in 0..levels {
+    for level in 1..=levels {
         let mut next = vec![0.0; a * (values.len() - 1) + p.len()];
         for (k, &v) in values.iter().enumerate() {
             if v != 0.0 {
@@ -148,6 +149,7 @@ pub fn scaling_function_with_budget(mask: &Mask, levels: u32, budget: u64) -> Re
         }
         first = a as i64 * first + mask.first();
         values = next;
+        finite(&values, level, levels)?;
     }
     if at_integers.len() > 1 || at_integers[0] != 1.0 {
         let mut sampled = vec![0.0; values.len() + at_integers.len() - 1];
@@ -157,8 +159,26 @@ pub fn scaling_function_with_budget(mask: &Mask, levels: u32, budget: u64) -> Re
             }
         }
         values = sampled;
+        finite(&values, levels, levels)?;
     }
     Ok(ScalingFunction { arity: mask.arity(), levels, first_index: first + j0, values, exact })
+}
+
+/// Refuses values of the cascade past the doubles (level `level` of `levels`): a mask of huge
+/// weights (a tension of `1e300`, a coefficient `1e400` that rounds to infinity) grows them
+/// beyond `f64::MAX`, and infinities and NaN are no samples of `phi`. As `refine` refuses such a
+/// mask's points, so the scaling function refuses its values, whatever `exact` says.
+fn finite(values: &[f64], level: u32, levels: u32) -> Result<()> {
+    if values.iter().all(|v| v.is_finite()) {
+        return Ok(());
+    }
+    Err(Error::OutOfRange {
+        what: "scaling function",
+        detail: format!(
+            "its values overflow the doubles at level {level} of {levels}: the mask's weights are too large: use \
+             smaller ones"
+        ),
+    })
 }
 
 /// Divided differences of order `order` (0, 1 or 2) of the zero-extended samples `values` with
@@ -300,6 +320,30 @@ mod tests {
         let phi = scaling_function(&no_rule, 2).unwrap();
         assert!(!phi.exact && !scaling_grid(&no_rule, 2).unwrap().exact);
         assert_eq!(phi.values.len() as u128, value_count(&no_rule, 2).unwrap());
+    }
+
+    #[test]
+    fn values_past_the_doubles_are_refused_not_returned() {
+        let tension = |w: &str| {
+            let m = crate::ParametricMask::parse(2, "-w, 0, 1/2+w, 1, 1/2+w, 0, -w", None).unwrap();
+            m.at(Some(&crate::parse_value("w", w).unwrap())).unwrap().mask
+        };
+        // At w = 1e300 level 1 is the mask (finite); level 2 reaches 1e600.
+        let huge = tension("1e300");
+        assert!(scaling_function(&huge, 1).unwrap().values.iter().all(|v| v.is_finite()));
+        let e = scaling_function(&huge, 3).unwrap_err().to_string();
+        assert_eq!(
+            e,
+            "scaling function out of range: its values overflow the doubles at level 2 of 3: the mask's weights are \
+             too large: use smaller ones"
+        );
+        // A weight of 1e400 is infinite as a double: refused from level 1; level 0 is the delta.
+        let beyond = tension("1e400");
+        assert!(beyond.coefficients_f64().contains(&f64::INFINITY));
+        assert!(scaling_function(&beyond, 1).unwrap_err().to_string().contains("at level 1 of 1"));
+        assert_eq!(scaling_function(&beyond, 0).unwrap().values, [1.0]);
+        // The grid does not depend on the values: it is still given.
+        assert_eq!(scaling_grid(&huge, 3).unwrap().count, value_count(&huge, 3).unwrap() as u64);
     }
 
     #[test]

@@ -149,7 +149,8 @@ impl Scheme {
 
     /// The scaling function after `levels` levels of the cascade: value `j` is
     /// `phi((i_min + j) / a^L)` with `i_min = k_min (a^L - 1)/(a - 1)` (see `scalingGrid`).
-    /// Throws over 10 million values.
+    /// Throws over 10 million values (and, as for a `UserMask`, on values past the doubles, which
+    /// the family's masks never reach).
     #[wasm_bindgen(js_name = scalingFunction)]
     pub fn scaling_function(
         &self,

@@ -63,7 +63,8 @@ function curveOf(src: Cascade, owner: CurveOwner, wanted: number, deriv: 0 | 1 |
   const level = plotLevel(sv[1] - sv[0], arity, wanted, MAX_PLOT_POINTS);
   const values = src.scalingFunction(level);
   const grid = src.scalingGrid(level);
-  // A mask that blows up (a tension of 1e308) has values past a double: no curve to draw.
+  // A mask that blows up (a tension of 1e308) has values past a double: the core refuses them (its
+  // Error is the note); this guards the plot should a non-finite value still come through.
   if (!values.every(Number.isFinite))
     throw new Error(`its values overflow at level ${level}: the mask's coefficients are too large to plot φ`);
   const h = 1 / grid[1];
