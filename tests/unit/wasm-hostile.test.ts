@@ -566,6 +566,47 @@ describe('every wasm export under hostile arguments', () => {
     expect(failures).toEqual([]);
   });
 
+  // A stencil of an open polyline of 10^8 points held 10^8 exact weights: 917 MB of wasm memory for
+  // 3e7 points, and a trap at 10^8 that left the object unusable ("recursive use of an object").
+  it('stencils and counts of any size: (n, index, levels, closed) up to 2^32 - 1, one object each', () => {
+    const failures: Failure[] = [];
+    const chaikin = () => new wasm.UserMask(2, ['1/4', '3/4', '3/4', '1/4']);
+    const makers = [
+      ['Scheme', () => new wasm.Scheme(4, 2)],
+      ['Scheme', () => new wasm.Scheme(3, 3)],
+      ['UserMask', chaikin],
+      ['UserMask', tension],
+    ] as const;
+    const counts = [0, 1, 2, 3, 8, 3e7, 1e8, 2 ** 31, 2 ** 32 - 2, 2 ** 32 - 1];
+    const indices = (n: number) =>
+      [0, 1, 5, n - 1, 2 * n - 3, 2 * n - 2, 2 * n - 1, 2 * n, 3 * n, 2 ** 32 - 1].filter((i) => i >= 0 && i < 2 ** 32);
+    for (const [label, make] of makers) {
+      const obj = make();
+      // The default budget (most of these are refused as refine would refuse them), then none.
+      for (const budget of [null, 2 ** 53 - 1]) {
+        if (budget !== null) obj.setBudget(budget);
+        for (const n of counts) {
+          for (const closed of [true, false]) {
+            for (const index of indices(n)) {
+              for (const m of ['stencilIndices', 'stencilWeights'] as const) {
+                const f = check(`${label}.${m}`, [n, index, closed], () => obj[m](n, index, closed));
+                if (f) failures.push(f);
+              }
+            }
+            for (const levels of [0, 1, 2, 31, 32, 2 ** 32 - 1]) {
+              const f = check(`${label}.outputCount`, [n, levels, closed], () => obj.outputCount(n, levels, closed));
+              if (f) failures.push(f);
+            }
+          }
+        }
+        // The object is as usable as before all that.
+        expect(obj.stencilIndices(8, 1, true).length, label).toBeGreaterThan(0);
+      }
+      obj.free();
+    }
+    expect(failures).toEqual([]);
+  });
+
   // The analyses take up to a few hundred milliseconds each (a bisection a dozen of them).
   it('UserMask: smoothness at a value, sweep values, boundaries', () => {
     const failures: Failure[] = [];

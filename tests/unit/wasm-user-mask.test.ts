@@ -127,6 +127,38 @@ describe('UserMask', () => {
     m.free();
   });
 
+  it('gives the stencil of a point of a huge open polyline as that of a short one, within the budget', () => {
+    const m = new wasm.UserMask(2, ['1/4', '3/4', '3/4', '1/4']);
+    // One level of 3e7 open points is 6e7 points: refused as refine and outputCount refuse it.
+    const budget = /^refusing to make 59999998 points: the limit is 10000000/;
+    expect(() => m.stencilIndices(3e7, 5, false)).toThrow(budget);
+    expect(() => m.outputCount(3e7, 1, false)).toThrow(budget);
+    m.setBudget(2 ** 53 - 1);
+    // Then it is the stencil of a short polyline (it took seconds and 917 MB, and trapped at 1e8).
+    const before = memory.buffer.byteLength;
+    for (const n of [3e7, 1e8, 2 ** 32 - 1]) {
+      expect(m.stencilIndices(n, 5, false)).toEqual(m.stencilIndices(12, 5, false));
+      expect(m.stencilWeights(n, 5, false)).toEqual(m.stencilWeights(12, 5, false));
+    }
+    // At the right end, shifted; one past the end is refused with the level's range.
+    const last = 2 * (1e8 - 1) - 1;
+    expect(Array.from(m.stencilIndices(1e8, last, false))).toEqual([1e8 - 2, 1e8 - 1]);
+    expect(m.stencilWeights(1e8, last, false)).toEqual(m.stencilWeights(12, 2 * 11 - 1, false));
+    expect(() => m.stencilIndices(1e8, last + 1, false)).toThrow(
+      'refined point index out of range: 199999998 with 100000000 coarse points: one level makes 199999998 points, ' +
+        '0 to 199999997',
+    );
+    expect(memory.buffer.byteLength - before).toBeLessThan(16 * 2 ** 20);
+    m.free();
+    // The family: point 5 of 2^32 - 1 open points is in range (its count overflowed 32 bits).
+    const s = new wasm.Scheme(4, 2);
+    expect(() => s.stencilWeights(2 ** 32 - 1, 5, false)).toThrow(/^refusing to make 8589934589 points/);
+    s.setBudget(2 ** 53 - 1);
+    expect(s.stencilWeights(2 ** 32 - 1, 5, false)).toEqual(['-1/16', '9/16', '9/16', '-1/16']);
+    expect(Array.from(s.stencilIndices(2 ** 32 - 1, 5, false))).toEqual([1, 2, 3, 4]);
+    s.free();
+  });
+
   it('snaps printed decimals and says so', () => {
     const d4 = ['0.68301270189221932', '1.1830127018922193', '0.31698729810778068', '-0.18301270189221932'];
     const m = new wasm.UserMask(2, d4, 0);

@@ -19,21 +19,17 @@ pub struct ExactStencil {
 /// The stencil of the refined point `i` of one level applied to `n` coarse points.
 ///
 /// This is the exact counterpart of what [`Refiner::refine`](crate::Refiner::refine) computes in floating point, for
-/// showing "which coarse points made this point, with which weights".
+/// showing "which coarse points made this point, with which weights". Its work does not depend
+/// on `n`: the counts and indices are in 128 bits, so any `n` and `i` get a stencil or an error.
 pub fn exact_stencil(scheme: &Scheme, n: usize, i: usize, topology: Topology) -> Result<ExactStencil> {
-    let needed = topology.min_points();
-    if n < needed {
-        return Err(Error::TooFewPoints { got: n, needed, closed: topology == Topology::Closed });
-    }
-    let a = scheme.arity() as usize;
+    too_few(n, topology)?;
+    let a = i128::from(scheme.arity());
     let count = match topology {
-        Topology::Closed => n.checked_mul(a),
-        Topology::Open => (n - 1).checked_mul(a).map(|c| c + 1),
+        Topology::Closed => n as u128 * a as u128,
+        Topology::Open => (n as u128 - 1) * a as u128 + 1,
     };
-    if !matches!(count, Some(c) if i < c) {
-        return Err(Error::OutOfRange { what: "refined point index", detail: format!("{i} with {n} coarse points") });
-    }
-    let (k, r) = ((i / a) as i64, (i % a) as i64);
+    in_range(i, n, count)?;
+    let (k, r) = (i as i128 / a, i as i128 % a);
     if r == 0 {
         return Ok(ExactStencil {
             indices: vec![k as usize],
@@ -41,20 +37,20 @@ pub fn exact_stencil(scheme: &Scheme, n: usize, i: usize, topology: Topology) ->
         });
     }
     let nodes: Vec<i64> = scheme.node_offsets().collect();
-    let a_i = a as i64;
     // Phase l and centre c with i = a c + l, l in the scheme's phase range.
-    let (c, l) = if scheme.phases().contains(&r) { (k, r) } else { (k + 1, r - a_i) };
+    let (c, l) = if scheme.phases().contains(&(r as i64)) { (k, r) } else { (k + 1, r - a) };
     match topology {
         Topology::Closed => {
-            let weights = lagrange_weights(&nodes, l, a_i);
-            let indices = nodes.iter().map(|j| (c + j).rem_euclid(n as i64) as usize).collect();
+            let weights = lagrange_weights(&nodes, l as i64, a as i64);
+            let indices = nodes.iter().map(|&j| (c + i128::from(j)).rem_euclid(n as i128) as usize).collect();
             Ok(ExactStencil { indices, weights })
         }
         Topology::Open => {
-            let width = (scheme.points() as usize).min(n) as i64;
-            let lo = (c + nodes[0]).clamp(0, n as i64 - width);
-            let window: Vec<i64> = (0..width).collect();
-            let weights = lagrange_weights(&window, (c - lo) * a_i + l, a_i);
+            let width = (scheme.points() as usize).min(n) as i128;
+            let lo = (c + i128::from(nodes[0])).clamp(0, n as i128 - width);
+            let window: Vec<i64> = (0..width as i64).collect();
+            // c - lo is within the window's width of 0, whatever n is.
+            let weights = lagrange_weights(&window, ((c - lo) * a + l) as i64, a as i64);
             Ok(ExactStencil { indices: (lo..lo + width).map(|x| x as usize).collect(), weights })
         }
     }
@@ -63,29 +59,47 @@ pub fn exact_stencil(scheme: &Scheme, n: usize, i: usize, topology: Topology) ->
 /// The stencil of the refined point `i` of one level of `mask` applied to `n` coarse points:
 /// `p_{i - a j}` on the coarse points `j` (wrapped for closed polygons); for open polylines, the
 /// point `i` of the kept window with the phantoms' extrapolation folded in (see
-/// the `phantom` module of `refine`), so the weights are on the real points only.
+/// the `phantom` module of `refine`), so the weights are on the real points only. As for
+/// [`exact_stencil`], the work does not depend on `n`.
 pub fn exact_mask_stencil(mask: &Mask, n: usize, i: usize, topology: Topology) -> Result<ExactStencil> {
-    let needed = topology.min_points();
-    if n < needed {
-        return Err(Error::TooFewPoints { got: n, needed, closed: topology == Topology::Closed });
-    }
+    too_few(n, topology)?;
     if topology == Topology::Open {
         let (indices, weights) = super::phantom::open_stencil(mask, n, i)?;
         return Ok(ExactStencil { indices, weights });
     }
-    let a = i64::from(mask.arity());
-    if !n.checked_mul(a as usize).is_some_and(|count| i < count) {
-        return Err(Error::OutOfRange { what: "refined point index", detail: format!("{i} with {n} coarse points") });
-    }
-    let i = i as i64;
+    let a = i128::from(mask.arity());
+    in_range(i, n, n as u128 * a as u128)?;
+    let i = i as i128;
+    let (first, last) = (i128::from(mask.first()), i128::from(mask.last()));
     // j with first <= i - a j <= last.
-    let (lo, hi) = (
-        (i - mask.last()).div_euclid(a) + i64::from((i - mask.last()).rem_euclid(a) != 0),
-        (i - mask.first()).div_euclid(a),
-    );
+    let (lo, hi) = ((i - last).div_euclid(a) + i128::from((i - last).rem_euclid(a) != 0), (i - first).div_euclid(a));
     let (indices, weights) = (lo..=hi)
-        .map(|j| (j.rem_euclid(n as i64) as usize, mask.coefficient(i - a * j)))
+        .map(|j| (j.rem_euclid(n as i128) as usize, mask.coefficient((i - a * j) as i64)))
         .filter(|(_, w)| !num_traits::Zero::is_zero(w))
         .unzip();
     Ok(ExactStencil { indices, weights })
+}
+
+/// Refuses fewer coarse points than `topology` needs.
+fn too_few(n: usize, topology: Topology) -> Result<()> {
+    let needed = topology.min_points();
+    if n < needed {
+        return Err(Error::TooFewPoints { got: n, needed, closed: topology == Topology::Closed });
+    }
+    Ok(())
+}
+
+/// Refuses a refined point index `i` at or past `count`, the points one level makes from `n`.
+pub(super) fn in_range(i: usize, n: usize, count: u128) -> Result<()> {
+    if (i as u128) < count {
+        return Ok(());
+    }
+    let made = match count {
+        0 => "no points".to_string(),
+        c => format!("{c} points, 0 to {}", c - 1),
+    };
+    Err(Error::OutOfRange {
+        what: "refined point index",
+        detail: format!("{i} with {n} coarse points: one level makes {made}"),
+    })
 }

@@ -45,8 +45,9 @@ use crate::error::{Error, Result};
 use crate::lagrange::{lagrange_weights, lagrange_weights_f64};
 use crate::mask::Mask;
 use crate::symbol::sum_rule_order;
-use num_bigint::BigInt;
 use num_rational::BigRational;
+use num_traits::Zero;
+use std::collections::BTreeMap;
 
 /// Highest extrapolation degree used at the ends (the family's highest is `N - 1 = 11`).
 pub const MAX_END_DEGREE: usize = 11;
@@ -247,37 +248,35 @@ fn too_many() -> Error {
 
 /// Exact weights of the level-1 point `i` of the window on the `n` coarse points (the mask's
 /// taps composed with the phantoms' extrapolation): the end stencils, and in the interior the
-/// mask itself. Indices are 0-based into the coarse polyline; weights on the same index are
-/// added up.
+/// mask itself. Indices are 0-based into the coarse polyline, increasing; weights on the same
+/// index are added up. Only the indices the taps reach are held (a few, whatever `n` is: an
+/// open polyline of `10^8` points has the stencil of one of `10`).
 pub fn open_stencil(mask: &Mask, n: usize, i: usize) -> Result<(Vec<usize>, Vec<BigRational>)> {
     if n < 2 {
         return Err(Error::TooFewPoints { got: n, needed: 2, closed: false });
     }
     let (start, count) = window(mask, n, 1).ok_or_else(too_many)?;
-    if i as u128 >= count {
-        return Err(Error::OutOfRange { what: "refined point index", detail: format!("{i} with {n} coarse points") });
-    }
+    super::exact::in_range(i, n, count)?;
     let absolute = start + i as i128;
     let (a, k_min, k_max) = (i128::from(mask.arity()), i128::from(mask.first()), i128::from(mask.last()));
     let degree = end_degree(mask, n);
-    let mut weights = vec![BigRational::from_integer(BigInt::from(0)); n];
+    let mut weights: BTreeMap<usize, BigRational> = BTreeMap::new();
+    let mut add = |k: usize, w: BigRational| *weights.entry(k).or_default() += w;
     for j in ceil_div(absolute - k_max, a)..=floor_div(absolute - k_min, a) {
         let p = mask.coefficient((absolute - a * j) as i64);
         if j < 0 {
             for (k, w) in phantom_weights(degree, (-j) as usize).into_iter().enumerate() {
-                weights[k] += &p * w;
+                add(k, &p * w);
             }
         } else if j >= n as i128 {
             for (k, w) in phantom_weights(degree, (j - n as i128 + 1) as usize).into_iter().enumerate() {
-                weights[n - 1 - k] += &p * w;
+                add(n - 1 - k, &p * w);
             }
         } else {
-            weights[j as usize] += p;
+            add(j as usize, p);
         }
     }
-    let (indices, weights): (Vec<usize>, Vec<BigRational>) =
-        weights.into_iter().enumerate().filter(|(_, w)| *w != BigRational::from_integer(0.into())).unzip();
-    Ok((indices, weights))
+    Ok(weights.into_iter().filter(|(_, w)| !w.is_zero()).unzip())
 }
 
 #[cfg(test)]

@@ -3,7 +3,7 @@
 
 use super::args::{boolean, float64_array, integer, u32_arg, usize_arg};
 use super::{js_err, topology, MAX_INPUT_VALUES};
-use crate::{Refiner, Workspace};
+use crate::{Refiner, Topology, Workspace};
 use wasm_bindgen::prelude::*;
 
 /// The drawing calls `Scheme` and `UserMask` both export, written once: each converts its
@@ -106,7 +106,9 @@ macro_rules! drawing_calls {
             }
 
             /// Coarse indices of the points that make refined point `index` of one level from `n`
-            /// points.
+            /// points. Refused as `refine` would refuse that level (too few points, or over the
+            /// budget: the same check as `outputCount(n, 1, closed)`); the work does not depend on
+            /// `n` (a stencil of 10^8 open points, with the budget raised, is that of a few).
             #[wasm_bindgen(js_name = stencilIndices)]
             pub fn stencil_indices(
                 &self,
@@ -173,6 +175,12 @@ impl Drawing {
     pub(super) fn output_count(&self, n: &JsValue, levels: &JsValue, closed: &JsValue) -> Result<f64, JsError> {
         let (n, levels, closed) = (usize_arg(n, "n")?, u32_arg(levels, "levels")?, boolean(closed, "closed")?);
         self.refiner.checked_output_count(n, levels, topology(closed)).map(|c| c as f64).map_err(js_err)
+    }
+
+    /// What a stencil of one level from `n` points is refused for: what `outputCount(n, 1,
+    /// closed)` refuses (too few points, over the budget), as `refine` would refuse that level.
+    pub(super) fn check_level(&self, n: usize, topology: Topology) -> Result<(), JsError> {
+        self.refiner.checked_output_count(n, 1, topology).map(|_| ()).map_err(js_err)
     }
 
     /// `checkRefine(coords, dim, levels, closed)`: the number of points `refine` would make.

@@ -204,6 +204,7 @@ impl Scheme {
 
     fn stencil(&self, n: &JsValue, index: &JsValue, closed: &JsValue) -> Result<crate::ExactStencil, JsError> {
         let (n, index, topology) = stencil_args(n, index, closed)?;
+        self.drawing().check_level(n, topology)?;
         exact_stencil(&self.scheme, n, index, topology).map_err(js_err)
     }
 }

@@ -139,6 +139,7 @@ impl UserMask {
 impl UserMask {
     fn stencil(&self, n: &JsValue, index: &JsValue, closed: &JsValue) -> Result<crate::ExactStencil, JsError> {
         let (n, index, topology) = stencil_args(n, index, closed)?;
+        self.drawing().check_level(n, topology)?;
         exact_mask_stencil(&self.evaluated.mask, n, index, topology).map_err(js_err)
     }
 }
