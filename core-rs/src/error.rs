@@ -6,6 +6,21 @@
 
 use std::fmt;
 
+/// A number as JavaScript prints it, near enough for a message: `Infinity`, `-Infinity` and `NaN`
+/// (Rust's `inf` reads as a typo in a page's notice and the CLI's alike), and an exponent beyond
+/// `1e21` or below `1e-6` (Rust would write `1e300` with its 300 zeros).
+pub(crate) fn number_text(x: f64) -> String {
+    if x.is_nan() {
+        "NaN".into()
+    } else if x.is_infinite() {
+        if x > 0.0 { "Infinity" } else { "-Infinity" }.into()
+    } else if x != 0.0 && !(1e-6..1e21).contains(&x.abs()) {
+        format!("{x:e}")
+    } else {
+        format!("{x}")
+    }
+}
+
 /// Convenience alias used throughout the crate.
 pub type Result<T> = std::result::Result<T, Error>;
 
@@ -177,3 +192,17 @@ impl fmt::Display for Error {
 }
 
 impl std::error::Error for Error {}
+
+#[cfg(test)]
+mod tests {
+    use super::number_text;
+
+    #[test]
+    fn numbers_are_written_as_javascript_writes_them() {
+        let shown: Vec<String> = [f64::INFINITY, f64::NEG_INFINITY, f64::NAN, 1e300, 1e-320, 0.5, -3.0, 0.0]
+            .into_iter()
+            .map(number_text)
+            .collect();
+        assert_eq!(shown, ["Infinity", "-Infinity", "NaN", "1e300", "1e-320", "0.5", "-3", "0"]);
+    }
+}

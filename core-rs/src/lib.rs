@@ -75,7 +75,7 @@ pub use symbol::Symbol;
 pub use user::{
     b_spline, b_spline_coefficients, boundaries, boundary_between, lian, parse_value, presets, smoothness_at, sweep,
     sweep_values, Boundary, Citation, Evaluated, ExprError, ParametricMask, Polynomial, Preset, PresetParameter,
-    Snapped, SweepRow, BOUNDARY_TOLERANCE, MAX_BISECTION_STEPS, MAX_BITS, MAX_COEFFICIENT_CHARS, MAX_DECIMAL_EXPONENT,
-    MAX_DEGREE, MAX_DIGITS, MAX_MASK_TEXT, MAX_NAME_CHARS, MAX_NESTING, MAX_POWER, MAX_SNAP_CONDITIONS, MAX_SNAP_LEN,
-    MAX_SWEEP_COUNT, MIN_SWEEP_COUNT, SNAP_TOLERANCE,
+    Snapped, SweepRow, BOUNDARY_TOLERANCE, MAX_BISECTION_STEPS, MAX_BITS, MAX_B_SPLINE_DEGREE, MAX_COEFFICIENT_CHARS,
+    MAX_DECIMAL_EXPONENT, MAX_DEGREE, MAX_DIGITS, MAX_MASK_TEXT, MAX_NAME_CHARS, MAX_NESTING, MAX_POWER,
+    MAX_SNAP_CONDITIONS, MAX_SNAP_LEN, MAX_SWEEP_COUNT, MIN_SWEEP_COUNT, SNAP_TOLERANCE,
 };

@@ -5,7 +5,7 @@
 //! each point a *layer*: the 3D view draws its segments in depth slices (nearer slices wider and
 //! more opaque), and a reduced segment must not join points of two slices.
 
-use crate::error::{Error, Result};
+use crate::error::{number_text, Error, Result};
 
 /// Where a point lands: pixel position and layer (depth slice; 0 for flat views). A point that
 /// cannot be drawn has a non-finite position.
@@ -164,7 +164,10 @@ impl Camera {
         if radius <= 0.0 || layers == 0 {
             return Err(Error::OutOfRange {
                 what: "camera",
-                detail: format!("needs a positive radius and at least one depth slice, got {radius} and {layers}"),
+                detail: format!(
+                    "needs a positive radius and at least one depth slice, got {} and {layers}",
+                    number_text(radius)
+                ),
             });
         }
         Ok(Camera { rotation, center, scale, origin, eye, radius, layers, rows: conditioned_rows(&rotation) })

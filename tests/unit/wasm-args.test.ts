@@ -638,7 +638,7 @@ describe('values are converted exactly or refused with an Error naming the argum
     const { w } = await fresh();
     const sq = new Float64Array(SQUARE);
     expect(refusal(() => new w.Scheme(3, 2 ** 32 + 3)).message).toMatch(
-      /^arity must be an integer from 0 to 4294967295, got 4294967299/,
+      /^arity must be an integer from 2 to 1001, got 4294967299/,
     );
     expect(refusal(() => new w.Scheme(3.9, 3.2)).message).toMatch(/^points must be an integer/);
     const s = new w.Scheme(3, 3);
@@ -655,6 +655,57 @@ describe('values are converted exactly or refused with an Error naming the argum
     expect(s.outputCount(8, -0, true)).toBe(8);
     expect(new w.UserMask(2, FOUR_POINT, null).firstIndex()).toBe(new w.UserMask(2, FOUR_POINT).firstIndex());
     s.free();
+    expectHealthy(w);
+  });
+
+  it('refusals name the range the argument really has, and write Infinity as JavaScript does', async () => {
+    const { w } = await fresh();
+    const sq = new Float64Array(SQUARE);
+    const message = (call: () => unknown) => refusal(call).message;
+    // Values no u32 or i32 holds used to be named against the type's range ("from 0 to 4294967295").
+    expect(message(() => new w.Scheme(-3, 3))).toBe('points must be an integer from 2 to 12, got -3');
+    expect(message(() => new w.Scheme(3, -3))).toBe('arity must be an integer from 2 to 1001, got -3');
+    expect(message(() => new w.UserMask(-2, FOUR_POINT))).toBe('arity must be an integer from 2 to 1001, got -2');
+    expect(message(() => new w.UserMask(2, FOUR_POINT, -3e9))).toBe(
+      'first must be an integer from -40000 to 40000, got -3000000000',
+    );
+    expect(message(() => w.checkMask(2, FOUR_POINT, 2 ** 31))).toMatch(
+      /^first must be an integer from -40000 to 40000/,
+    );
+    expect(message(() => w.bSplinePreset(2, -1))).toBe('degree must be an integer from 0 to 24, got -1');
+    const s = new w.Scheme(3, 3);
+    expect(message(() => s.refine(sq, -2, 1, true))).toBe('dim must be an integer from 1 to 4, got -2');
+    expect(message(() => s.checkRefine(sq, Infinity, 1, true))).toBe(
+      'dim must be an integer from 1 to 4, got Infinity',
+    );
+    expect(message(() => new w.Curve(sq, 0.5))).toBe('dim must be an integer from 1 to 4, got 0.5');
+    const m = new w.UserMask(2, TENSION, undefined, '1/16');
+    expect(message(() => m.sweepValues('0', '1', -1))).toBe('count must be an integer from 2 to 10000, got -1');
+    expect(message(() => w.dividedDifferences(new Float64Array(VALUES), 1, -1))).toBe(
+      'order must be an integer from 0 to 2, got -1',
+    );
+    // Values of the type outside the real range are refused by the core, in its words, as before.
+    expect(message(() => new w.Scheme(13, 3))).toMatch(/^points must be an odd number from 3 to 11 or an even/);
+    expect(message(() => s.refine(sq, 5, 1, true))).toBe('points must have 1 to 4 coordinates, got 5');
+    expect(message(() => w.dividedDifferences(new Float64Array(VALUES), 1, 3))).toBe(
+      'derivative order out of range: 0, 1 or 2 allowed, got 3',
+    );
+    // Infinity, not Rust's "inf"; and no values are refused (the first differences of none were [0]).
+    expect(message(() => w.dividedDifferences(new Float64Array(VALUES), Infinity, 1))).toBe(
+      'step out of range: must be a positive finite number, got Infinity',
+    );
+    expect(message(() => w.dividedDifferences(new Float64Array(0), 1, 1))).toBe(
+      'values out of range: none were given: at least one is needed',
+    );
+    expect(Array.from(w.dividedDifferences(new Float64Array(VALUES), 1, 0))).toEqual(VALUES);
+    const c = new w.Curve(sq, 2);
+    expect(message(() => c.nearest2d(new Float64Array([1, 0, 0, 1, 0, 0]), 0, 0, Infinity))).toBe(
+      'screen position out of range: (0, 0) within Infinity px: every number must be finite, the tolerance >= 0',
+    );
+    expect(message(() => c.reduce2d(new Float64Array([1, 0, 0, 1, 0, 0]), Infinity, 1, 0, 0.5, 1))).toMatch(
+      /got Infinity x 1$/,
+    );
+    for (const o of [s, m, c]) o.free();
     expectHealthy(w);
   });
 });

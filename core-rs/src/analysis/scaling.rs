@@ -24,7 +24,7 @@
 use super::integer_values::integer_values_f64;
 #[cfg(doc)]
 use super::integer_values::{integer_values, MAX_INTEGER_VALUES};
-use crate::error::{Error, Result};
+use crate::error::{number_text, Error, Result};
 use crate::mask::Mask;
 
 /// Default limit on the number of values of one request.
@@ -184,18 +184,29 @@ fn finite(values: &[f64], level: u32, levels: u32) -> Result<()> {
 /// Divided differences of order `order` (0, 1 or 2) of the zero-extended samples `values` with
 /// step `h`, for plotting derivatives.
 ///
+/// * order 0: the values themselves (checked, as for the other orders);
 /// * order 1: `(v_{j+1} - v_j)/h`, `values.len() + 1` numbers at the midpoints
 ///   `x_start + (j - 1/2) h`, `j = 0 ..= len` (a slope of `phi` where it is `C^1`);
 /// * order 2: `(v_{j+1} - 2 v_j + v_{j-1})/h^2`, `values.len()` numbers at the sample points
 ///   (where `phi` is not `C^2` these grow like `h^(alpha - 2)`, which shows the kinks).
+///
+/// Errors: no values (the differences of nothing would be a lone `0` at order 1), a step that is
+/// not a positive finite number, a value that is not finite, an order above 2, and differences
+/// that overflow.
 pub fn divided_differences(values: &[f64], h: f64, order: u32) -> Result<Vec<f64>> {
+    if values.is_empty() {
+        return Err(Error::OutOfRange { what: "values", detail: "none were given: at least one is needed".into() });
+    }
     if !(h > 0.0 && h.is_finite()) {
-        return Err(Error::OutOfRange { what: "step", detail: format!("must be a positive number, got {h}") });
+        return Err(Error::OutOfRange {
+            what: "step",
+            detail: format!("must be a positive finite number, got {}", number_text(h)),
+        });
     }
     if let Some(i) = values.iter().position(|v| !v.is_finite()) {
         return Err(Error::OutOfRange {
             what: "values",
-            detail: format!("value {i} is {}, not a finite number", values[i]),
+            detail: format!("value {i} is {}, not a finite number", number_text(values[i])),
         });
     }
     let at = |i: isize| if i < 0 || i as usize >= values.len() { 0.0 } else { values[i as usize] };
@@ -216,7 +227,10 @@ pub fn divided_differences(values: &[f64], h: f64, order: u32) -> Result<Vec<f64
     if out.iter().any(|v| !v.is_finite()) {
         return Err(Error::OutOfRange {
             what: "step",
-            detail: format!("h = {h:e} is too small for these values: the differences of order {order} overflow"),
+            detail: format!(
+                "h = {} is too small for these values: the differences of order {order} overflow",
+                number_text(h)
+            ),
         });
     }
     Ok(out)
@@ -373,5 +387,17 @@ mod tests {
         assert!(divided_differences(&phi.values, 1e-160, 2).is_err(), "h * h underflows to 0");
         assert!(divided_differences(&[0.0, f64::NAN], 0.5, 1).is_err());
         assert!(divided_differences(&[0.0, f64::INFINITY], 0.5, 0).is_err());
+        // Infinity is written as JavaScript writes it, and no values are refused, not answered [0].
+        let e = divided_differences(&phi.values, f64::INFINITY, 1).unwrap_err().to_string();
+        assert_eq!(e, "step out of range: must be a positive finite number, got Infinity");
+        let e = divided_differences(&[0.0, f64::NEG_INFINITY], 0.5, 1).unwrap_err().to_string();
+        assert!(e.ends_with("value 1 is -Infinity, not a finite number"), "{e}");
+        assert_eq!(
+            divided_differences(&[], 1.0, 1).unwrap_err().to_string(),
+            "values out of range: none were given: at least one is needed"
+        );
+        assert_eq!(divided_differences(&[2.0], 1.0, 0).unwrap(), [2.0]);
+        let e = divided_differences(&[2.0], 1.0, 3).unwrap_err().to_string();
+        assert_eq!(e, "derivative order out of range: 0, 1 or 2 allowed, got 3");
     }
 }

@@ -46,7 +46,7 @@ mod tests;
 
 pub use nearest::nearest;
 
-use crate::error::{Error, Result};
+use crate::error::{number_text, Error, Result};
 use crate::screen::ScreenMap;
 use pass::{Pass, MAX_MAP_DIM};
 
@@ -75,16 +75,18 @@ impl Screen {
     fn check(&self) -> Result<()> {
         let bad = |detail: String| Err(Error::OutOfRange { what: "screen", detail });
         if !(self.width.is_finite() && self.height.is_finite() && self.width >= 0.0 && self.height >= 0.0) {
-            return bad(format!("width and height must be finite and >= 0, got {} x {}", self.width, self.height));
+            let (w, h) = (number_text(self.width), number_text(self.height));
+            return bad(format!("width and height must be finite and >= 0, got {w} x {h}"));
         }
         if !(self.margin.is_finite() && self.margin >= 0.0) {
-            return bad(format!("the margin must be finite and >= 0, got {}", self.margin));
+            return bad(format!("the margin must be finite and >= 0, got {}", number_text(self.margin)));
         }
         if !(self.tolerance.is_finite() && self.tolerance > 0.0) {
-            return bad(format!("the tolerance must be a finite number of pixels > 0, got {}", self.tolerance));
+            let tolerance = number_text(self.tolerance);
+            return bad(format!("the tolerance must be a finite number of pixels > 0, got {tolerance}"));
         }
         if self.length_error.is_nan() || self.length_error < 0.0 {
-            return bad(format!("the length error must be >= 0 (or infinite), got {}", self.length_error));
+            return bad(format!("the length error must be >= 0 (or infinite), got {}", number_text(self.length_error)));
         }
         Ok(())
     }

@@ -1,6 +1,6 @@
 //! The hover search of a view, done where the full polyline is (the page draws reduced ones).
 
-use crate::error::{Error, Result};
+use crate::error::{number_text, Error, Result};
 use crate::screen::ScreenMap;
 
 /// The point of `coords` whose screen position is nearest to `(x, y)`, if one is closer than
@@ -15,7 +15,12 @@ pub fn nearest<M: ScreenMap>(coords: &[f64], map: &M, x: f64, y: f64, tolerance:
     if !(x.is_finite() && y.is_finite() && tolerance.is_finite() && tolerance >= 0.0) {
         return Err(Error::OutOfRange {
             what: "screen position",
-            detail: format!("({x}, {y}) within {tolerance} px: every number must be finite, the tolerance >= 0"),
+            detail: format!(
+                "({}, {}) within {} px: every number must be finite, the tolerance >= 0",
+                number_text(x),
+                number_text(y),
+                number_text(tolerance)
+            ),
         });
     }
     let mut best = None;

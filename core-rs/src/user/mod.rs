@@ -17,7 +17,9 @@ pub use expr::{
     MAX_NAME_CHARS, MAX_NESTING, MAX_POWER,
 };
 pub use parametric::{parse_value, Evaluated, ParametricMask, MAX_MASK_TEXT};
-pub use presets::{b_spline, b_spline_coefficients, lian, presets, Citation, Preset, PresetParameter};
+pub use presets::{
+    b_spline, b_spline_coefficients, lian, presets, Citation, Preset, PresetParameter, MAX_B_SPLINE_DEGREE,
+};
 pub use snap::{Snapped, MAX_SNAP_CONDITIONS, MAX_SNAP_LEN, TOLERANCE as SNAP_TOLERANCE};
 pub use sweep::{
     boundaries, boundary_between, smoothness_at, sweep, sweep_values, Boundary, SweepRow, BOUNDARY_TOLERANCE,

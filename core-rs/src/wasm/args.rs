@@ -29,7 +29,7 @@ pub(super) fn error(message: String) -> JsError {
 /// What `value` is, for a message, found with `typeof` only.
 fn describe(value: &JsValue) -> String {
     if let Some(x) = value.as_f64() {
-        return number_text(x);
+        return crate::error::number_text(x);
     }
     if let Some(b) = value.as_bool() {
         return b.to_string();
@@ -55,35 +55,43 @@ fn describe(value: &JsValue) -> String {
     kind.to_string()
 }
 
-/// A number as JavaScript would print it, near enough for a message.
-fn number_text(x: f64) -> String {
-    if x.is_nan() {
-        "NaN".into()
-    } else if x.is_infinite() {
-        if x > 0.0 { "Infinity" } else { "-Infinity" }.into()
-    } else if x != 0.0 && !(1e-6..1e21).contains(&x.abs()) {
-        format!("{x:e}")
-    } else {
-        format!("{x}")
-    }
-}
-
 /// An integer from `min` to `max` (both at most 2^53 in size, so every one is exact).
 pub(super) fn integer(value: &JsValue, name: &str, min: i64, max: i64) -> Result<i64, JsError> {
+    integer_for(value, name, (min, max), (min, max))
+}
+
+/// An integer from `min` to `max`, the range of the type it is read into; refused with a message
+/// naming `real`, the range the argument really has. A value of the type outside `real` goes on
+/// to the core, which refuses it in its own words (`points` 13: "an odd number from 3 to 11 or an
+/// even number from 2 to 12"), as before; a value of no such type (`-3`, `2**32 + 3`, `3.9`) is
+/// refused here, and named against the real range, not the type's (`points` -3 said "from 0 to
+/// 4294967295").
+fn integer_for(value: &JsValue, name: &str, (min, max): (i64, i64), real: (i64, i64)) -> Result<i64, JsError> {
     match value.as_f64() {
         Some(x) if x.fract() == 0.0 && x >= min as f64 && x <= max as f64 => Ok(x as i64),
-        _ => Err(error(format!("{name} must be an integer from {min} to {max}, got {}", describe(value)))),
+        _ => Err(error(format!("{name} must be an integer from {} to {}, got {}", real.0, real.1, describe(value)))),
     }
 }
 
-/// An integer from 0 to `u32::MAX`.
+/// An integer from 0 to `u32::MAX`: a level, a count, an index, whose real range is set later
+/// (by the budget, the count).
 pub(super) fn u32_arg(value: &JsValue, name: &str) -> Result<u32, JsError> {
     integer(value, name, 0, i64::from(u32::MAX)).map(|x| x as u32)
+}
+
+/// A `u32` whose real range is `lo..=hi` (see [`integer_for`]): `points`, an arity, a degree.
+pub(super) fn u32_in(value: &JsValue, name: &str, lo: u32, hi: u32) -> Result<u32, JsError> {
+    integer_for(value, name, (0, i64::from(u32::MAX)), (i64::from(lo), i64::from(hi))).map(|x| x as u32)
 }
 
 /// An index or count: an integer from 0 to `u32::MAX` (wasm32's `usize`).
 pub(super) fn usize_arg(value: &JsValue, name: &str) -> Result<usize, JsError> {
     u32_arg(value, name).map(|x| x as usize)
+}
+
+/// A `usize` whose real range is `lo..=hi` (see [`integer_for`]): a dimension, a sweep's count.
+pub(super) fn usize_in(value: &JsValue, name: &str, lo: usize, hi: usize) -> Result<usize, JsError> {
+    u32_in(value, name, lo as u32, hi as u32).map(|x| x as usize)
 }
 
 /// `true` or `false`.
@@ -111,11 +119,13 @@ pub(super) fn optional_text(value: &JsValue, name: &str) -> Result<Option<String
 }
 
 /// A first index: an `i32` integer, or `None` for `undefined` or `null` (the centred default).
+/// Its real range is `-40000..=40000` (twice the longest mask: see [`crate::Mask::new`]).
 pub(super) fn optional_first(value: &JsValue, name: &str) -> Result<Option<i64>, JsError> {
     if value.is_undefined() || value.is_null() {
         return Ok(None);
     }
-    integer(value, name, i64::from(i32::MIN), i64::from(i32::MAX)).map(Some)
+    let far = 2 * crate::MAX_MASK_LEN as i64;
+    integer_for(value, name, (i64::from(i32::MIN), i64::from(i32::MAX)), (-far, far)).map(Some)
 }
 
 /// The values of a `Float64Array` of at most `max` values, copied into wasm memory.

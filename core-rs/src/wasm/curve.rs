@@ -6,7 +6,7 @@
 //! as an argument would be read through its JavaScript properties (caller code, and a pointer
 //! the caller could forge); a number is read exactly (see `args`).
 
-use super::args::{error, float64_array, float64_fixed, number, u32_arg, usize_arg};
+use super::args::{error, float64_array, float64_fixed, number, u32_arg, u32_in};
 use super::{js_err, MAX_INPUT_VALUES};
 use crate::{nearest, reduce, Affine, Camera, Reduced, Refiner, Screen, MAX_DIM};
 use std::cell::RefCell;
@@ -93,7 +93,7 @@ impl Curve {
         #[wasm_bindgen(unchecked_param_type = "number")] dim: JsValue,
     ) -> Result<Curve, JsError> {
         let coords = float64_array(&coords, "coords", MAX_INPUT_VALUES)?;
-        let dim = usize_arg(&dim, "dim")?;
+        let dim = super::drawing::dim_arg(&dim)?;
         if !(1..=MAX_DIM).contains(&dim) {
             return Err(js_err(crate::Error::UnsupportedDimension { dim, max: MAX_DIM }));
         }
@@ -184,7 +184,7 @@ impl Curve {
         let (radius, scale) = (number(&radius, "radius")?, number(&scale, "scale")?);
         let origin = [number(&origin_x, "originX")?, number(&origin_y, "originY")?];
         let eye = number(&eye, "eye")?;
-        let layers = u32_arg(&layers, "layers")?;
+        let layers = u32_in(&layers, "layers", 1, u32::MAX)?;
         let screen = screen_of([&width, &height, &margin, &tolerance, &length_error])?;
         let eye = (eye != 0.0).then_some(eye);
         let camera = Camera::new(rotation, center, radius, scale, origin, eye, layers).map_err(js_err)?;

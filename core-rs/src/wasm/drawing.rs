@@ -1,7 +1,7 @@
 //! `Drawing`: what `Scheme` and `UserMask` draw with, so that both classes refine, count and
 //! budget through the same code.
 
-use super::args::{boolean, float64_array, integer, u32_arg, usize_arg};
+use super::args::{boolean, float64_array, integer, u32_arg, usize_arg, usize_in};
 use super::{js_err, topology, MAX_INPUT_VALUES};
 use crate::{Refiner, Topology, Workspace};
 use wasm_bindgen::prelude::*;
@@ -134,6 +134,11 @@ macro_rules! drawing_calls {
 }
 pub(super) use drawing_calls;
 
+/// `dim`: coordinates per point, from 1 to [`crate::MAX_DIM`].
+pub(super) fn dim_arg(dim: &JsValue) -> Result<usize, JsError> {
+    usize_in(dim, "dim", 1, crate::MAX_DIM)
+}
+
 /// Largest budget `setBudget` takes: every integer up to it is exact in a JavaScript number.
 const MAX_BUDGET: i64 = (1 << 53) - 1;
 
@@ -192,7 +197,7 @@ impl Drawing {
         closed: &JsValue,
     ) -> Result<f64, JsError> {
         let coords = float64_array(coords, "coords", MAX_INPUT_VALUES)?;
-        let (dim, levels, closed) = (usize_arg(dim, "dim")?, u32_arg(levels, "levels")?, boolean(closed, "closed")?);
+        let (dim, levels, closed) = (dim_arg(dim)?, u32_arg(levels, "levels")?, boolean(closed, "closed")?);
         self.refiner.check(&coords, dim, levels, topology(closed)).map(|(_, count)| count as f64).map_err(js_err)
     }
 
@@ -206,7 +211,7 @@ impl Drawing {
         closed: &JsValue,
     ) -> Result<&[f64], JsError> {
         let coords = float64_array(coords, "coords", MAX_INPUT_VALUES)?;
-        let (dim, levels, closed) = (usize_arg(dim, "dim")?, u32_arg(levels, "levels")?, boolean(closed, "closed")?);
+        let (dim, levels, closed) = (dim_arg(dim)?, u32_arg(levels, "levels")?, boolean(closed, "closed")?);
         self.refiner.refine_with(&mut self.workspace, &coords, dim, levels, topology(closed)).map_err(js_err)
     }
 

@@ -1,7 +1,7 @@
 //! The free functions of the library of masks: the presets from the literature, the a-ary
 //! B-splines, and the check of a typed mask for an editor.
 
-use super::args::{optional_first, strings, u32_arg};
+use super::args::{optional_first, strings, u32_in};
 use super::js_err;
 use crate::{MaskCheckReport, ParametricMask, PresetReport, MAX_MASK_LEN};
 use wasm_bindgen::prelude::*;
@@ -20,7 +20,8 @@ pub fn b_spline_preset(
     #[wasm_bindgen(unchecked_param_type = "number")] arity: JsValue,
     #[wasm_bindgen(unchecked_param_type = "number")] degree: JsValue,
 ) -> Result<String, JsError> {
-    let (arity, degree) = (u32_arg(&arity, "arity")?, u32_arg(&degree, "degree")?);
+    let arity = u32_in(&arity, "arity", 2, crate::MAX_ARITY)?;
+    let degree = u32_in(&degree, "degree", 0, crate::MAX_B_SPLINE_DEGREE)?;
     Ok(PresetReport::new(&crate::b_spline(arity, degree).map_err(js_err)?).to_json())
 }
 
@@ -33,7 +34,7 @@ pub fn check_mask(
     #[wasm_bindgen(unchecked_param_type = "string[]")] coefficients: JsValue,
     #[wasm_bindgen(unchecked_optional_param_type = "number | null")] first: JsValue,
 ) -> Result<String, JsError> {
-    let arity = u32_arg(&arity, "arity")?;
+    let arity = u32_in(&arity, "arity", 2, crate::MAX_ARITY)?;
     let coefficients = strings(&coefficients, "coefficients", MAX_MASK_LEN as u32)?;
     let first = optional_first(&first, "first")?;
     Ok(MaskCheckReport::new(ParametricMask::from_texts(arity, &coefficients, first)).to_json())

@@ -15,7 +15,7 @@ mod scheme;
 mod user_mask;
 
 use crate::{AnalysisReport, Mask, Topology};
-use args::{boolean, float64_array, number, u32_arg, usize_arg};
+use args::{boolean, float64_array, number, u32_arg, u32_in, usize_arg};
 use wasm_bindgen::prelude::*;
 
 fn js_err(e: crate::Error) -> JsError {
@@ -66,8 +66,10 @@ fn grid_of(mask: &Mask, levels: &JsValue) -> Result<Vec<f64>, JsError> {
     Ok(vec![grid.first, grid.scale, grid.count as f64])
 }
 
-/// Divided differences of order 1 or 2 of sampled values with step `h` (zero-extended), for
-/// plotting derivatives of a scaling function (see [`crate::divided_differences`]).
+/// Divided differences of order 0, 1 or 2 of sampled values with step `h` (zero-extended): 1
+/// and 2 plot the derivatives of a scaling function, 0 gives the values back, checked finite
+/// (see [`crate::divided_differences`]). Throws on no values, a step that is not a positive
+/// number, values that are not finite, and differences that overflow.
 #[wasm_bindgen(js_name = dividedDifferences)]
 pub fn divided_differences(
     #[wasm_bindgen(unchecked_param_type = "Float64Array")] values: JsValue,
@@ -75,5 +77,5 @@ pub fn divided_differences(
     #[wasm_bindgen(unchecked_param_type = "number")] order: JsValue,
 ) -> Result<Vec<f64>, JsError> {
     let values = float64_array(&values, "values", MAX_INPUT_VALUES)?;
-    crate::divided_differences(&values, number(&h, "h")?, u32_arg(&order, "order")?).map_err(js_err)
+    crate::divided_differences(&values, number(&h, "h")?, u32_in(&order, "order", 0, 2)?).map_err(js_err)
 }

@@ -1,7 +1,7 @@
 //! `UserMask`'s shape parameter: its name and value, moving it, and the smoothness against it
 //! (one value at a time, for a sweep in a worker that reports progress and can be cancelled).
 
-use super::args::{error, text, usize_arg};
+use super::args::{error, text, usize_in};
 use super::js_err;
 use super::user_mask::UserMask;
 use crate::{parse_value, BoundaryReport, ParametricMask, Refiner, SnappedReport, SweepRowReport};
@@ -74,7 +74,7 @@ impl UserMask {
         #[wasm_bindgen(unchecked_param_type = "number")] count: JsValue,
     ) -> Result<Vec<String>, JsError> {
         let (lo, hi) = self.range(&lo, &hi)?;
-        let count = usize_arg(&count, "count")?;
+        let count = usize_in(&count, "count", crate::MIN_SWEEP_COUNT, crate::MAX_SWEEP_COUNT)?;
         Ok(crate::sweep_values(&lo, &hi, count).map_err(js_err)?.iter().map(ToString::to_string).collect())
     }
 

@@ -1,6 +1,6 @@
 //! `Scheme`: a scheme of the family, its exact mask, refinement and analysis.
 
-use super::args::u32_arg;
+use super::args::u32_in;
 use super::drawing::{drawing_calls, Drawing};
 use super::{analysis_of, grid_of, js_err, stencil_args, values_of};
 use crate::rational::rational_to_f64;
@@ -36,7 +36,8 @@ impl Scheme {
         #[wasm_bindgen(unchecked_param_type = "number")] points: JsValue,
         #[wasm_bindgen(unchecked_param_type = "number")] arity: JsValue,
     ) -> Result<Scheme, JsError> {
-        let (points, arity) = (u32_arg(&points, "points")?, u32_arg(&arity, "arity")?);
+        let points = u32_in(&points, "points", crate::scheme::MIN_POINTS, crate::scheme::MAX_EVEN_POINTS)?;
+        let arity = u32_in(&arity, "arity", 2, crate::MAX_ARITY)?;
         let scheme = crate::Scheme::new(points, arity).map_err(js_err)?;
         Ok(Scheme {
             scheme,

@@ -2,7 +2,7 @@
 //! what a `Scheme` has for drawing, its analysis and scaling function. What concerns the
 //! parameter (moving it, the smoothness sweep) is in `parameter.rs`.
 
-use super::args::{optional_first, optional_text, strings, u32_arg};
+use super::args::{optional_first, optional_text, strings, u32_in};
 use super::drawing::{drawing_calls, Drawing};
 use super::parameter::value_of;
 use super::{grid_of, js_err, stencil_args, values_of};
@@ -37,7 +37,7 @@ impl UserMask {
         #[wasm_bindgen(unchecked_optional_param_type = "number | null")] first: JsValue,
         #[wasm_bindgen(unchecked_optional_param_type = "string")] value: JsValue,
     ) -> Result<UserMask, JsError> {
-        let arity = u32_arg(&arity, "arity")?;
+        let arity = u32_in(&arity, "arity", 2, crate::MAX_ARITY)?;
         let coefficients = strings(&coefficients, "coefficients", MAX_MASK_LEN as u32)?;
         let first = optional_first(&first, "first")?;
         let value = optional_text(&value, "value")?;
