@@ -204,4 +204,30 @@ describe('UserMask', () => {
     });
     expect(JSON.parse(wasm.checkMask(2, TENSION))).toEqual({ ok: true, parameter: 'w' });
   });
+
+  it('checkMask says ok exactly when the constructor takes the mask', () => {
+    // ['1', '2', '3'] read, and was "ok", but the constructor refuses it: its sum is 6.
+    const refused = (() => {
+      try {
+        new wasm.UserMask(2, ['1', '2', '3']).free();
+      } catch (e) {
+        return (e as Error).message;
+      }
+      return null;
+    })();
+    expect(refused).toMatch(/^invalid mask: the coefficients sum to 6, not to the arity 2/);
+    expect(JSON.parse(wasm.checkMask(2, ['1', '2', '3']))).toEqual({
+      ok: false,
+      message: refused,
+      coefficient: null,
+      character: null,
+    });
+    // Taken: parameter null without one, as documented (it was left out).
+    expect(JSON.parse(wasm.checkMask(2, ['1/2', '1', '1/2']))).toEqual({ ok: true, parameter: null });
+    expect(JSON.parse(wasm.checkMask(2, ['1/4', '3/4', '3/4', '1/4'], -1))).toEqual({ ok: true, parameter: null });
+    // With a parameter the sum depends on the value: checked by the constructor at the value.
+    expect(JSON.parse(wasm.checkMask(2, ['w', '1', '1/2']))).toEqual({ ok: true, parameter: 'w' });
+    expect(() => new wasm.UserMask(2, ['w', '1', '1/2'], undefined, '1/3')).toThrow(/sum to 11\/6/);
+    new wasm.UserMask(2, ['w', '1', '1/2'], undefined, '1/2').free();
+  });
 });

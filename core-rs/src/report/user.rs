@@ -291,26 +291,59 @@ impl SweepReport {
     }
 }
 
-/// Whether a typed mask reads, and where it does not: for editors.
-#[derive(Clone, Debug, PartialEq, Eq, Serialize)]
+/// Whether a typed mask is one `new UserMask` (and the CLI's `--mask`) takes, and where it is not:
+/// for editors. In JSON `{"ok": true, "parameter": name | null}` or `{"ok": false, "message",
+/// "coefficient": index | null, "character": position | null}`, the fields of each always there.
+#[derive(Clone, Debug, PartialEq, Eq)]
 pub struct MaskCheckReport {
-    /// Whether every coefficient reads.
+    /// Whether the mask is taken: every coefficient reads, and (without a parameter) the
+    /// coefficients sum to the arity, up to the snapping of typed decimals.
     pub ok: bool,
-    /// The parameter's name, when it reads and has one.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    /// The parameter's name, when it is taken and has one.
     pub parameter: Option<String>,
-    /// The error message, when it does not read.
-    #[serde(skip_serializing_if = "Option::is_none")]
+    /// The error message, when it is not taken.
     pub message: Option<String>,
-    /// 1-based index of the coefficient at fault (`null` for errors of the whole mask).
-    #[serde(skip_serializing_if = "Option::is_none")]
+    /// 1-based index of the coefficient at fault (`None` for errors of the whole mask).
     pub coefficient: Option<usize>,
     /// 1-based position of the character at fault within that coefficient.
-    #[serde(skip_serializing_if = "Option::is_none")]
     pub character: Option<usize>,
 }
 
+/// The fields of the outcome, `null` where they do not apply: `parameter` when taken, the
+/// others when not.
+impl Serialize for MaskCheckReport {
+    fn serialize<S: serde::Serializer>(&self, serializer: S) -> Result<S::Ok, S::Error> {
+        use serde::ser::SerializeStruct;
+        let mut out = serializer.serialize_struct("MaskCheckReport", if self.ok { 2 } else { 4 })?;
+        out.serialize_field("ok", &self.ok)?;
+        if self.ok {
+            out.serialize_field("parameter", &self.parameter)?;
+        } else {
+            out.serialize_field("message", &self.message)?;
+            out.serialize_field("coefficient", &self.coefficient)?;
+            out.serialize_field("character", &self.character)?;
+        }
+        out.end()
+    }
+}
+
 impl MaskCheckReport {
+    /// Whether `new UserMask(arity, texts, first)` would take the mask, without building its
+    /// drawing: the texts are read, and a mask without a parameter is evaluated as the
+    /// constructor evaluates it (its sum, the snapping of decimals). A mask with a parameter has a
+    /// sum that depends on the value: that is checked where the value is given (the constructor,
+    /// `setValue`, the CLI's `--param`).
+    pub fn of_texts<S: AsRef<str>>(arity: u32, texts: &[S], first: Option<i64>) -> MaskCheckReport {
+        let read = ParametricMask::from_texts(arity, texts, first).and_then(|m| {
+            if m.parameter().is_none() {
+                m.at(None).map(|_| m)
+            } else {
+                Ok(m)
+            }
+        });
+        MaskCheckReport::new(read)
+    }
+
     /// The report of reading a mask.
     pub fn new(read: crate::error::Result<ParametricMask>) -> MaskCheckReport {
         match read {
@@ -374,5 +407,33 @@ mod tests {
         assert!(message.starts_with("invalid mask: coefficient 2 (\"2*\") is not a number") && message.contains("end"));
         let ok = MaskCheckReport::new(ParametricMask::parse(2, "w, 2-2*w, w", None)).to_json();
         assert_eq!(ok, r#"{"ok":true,"parameter":"w"}"#);
+    }
+
+    #[test]
+    fn a_mask_check_says_what_the_constructor_would() {
+        let check = |texts: &[&str]| MaskCheckReport::of_texts(2, texts, None).to_json();
+        // It read, but the constructor refuses it: its sum is not the arity.
+        let v: serde_json::Value = serde_json::from_str(&check(&["1", "2", "3"])).unwrap();
+        assert_eq!(
+            (v["ok"].as_bool(), v["coefficient"].is_null(), v["character"].is_null()),
+            (Some(false), true, true)
+        );
+        let constructor = ParametricMask::parse(2, "1, 2, 3", None).unwrap().at(None).unwrap_err().to_string();
+        assert_eq!(v["message"].as_str(), Some(constructor.as_str()));
+        assert!(
+            constructor.starts_with("invalid mask: the coefficients sum to 6, not to the arity 2"),
+            "{constructor}"
+        );
+        // Taken: `parameter` is null without one (it was left out), named with one.
+        assert_eq!(check(&["1/2", "1", "1/2"]), r#"{"ok":true,"parameter":null}"#);
+        assert_eq!(check(&["-w", "0", "1/2+w", "1", "1/2+w", "0", "-w"]), r#"{"ok":true,"parameter":"w"}"#);
+        // Decimals that miss the sum only by rounding are snapped, as the constructor snaps them.
+        let d4 = ["0.68301270189221932", "1.1830127018922193", "0.31698729810778068", "-0.18301270189221932"];
+        assert!(ParametricMask::from_texts(2, &d4, Some(0)).unwrap().at(None).unwrap().snapped.is_some());
+        assert_eq!(MaskCheckReport::of_texts(2, &d4, Some(0)).to_json(), r#"{"ok":true,"parameter":null}"#);
+        assert!(check(&["0.5", "1", "0.6"]).contains("sum to 21/10"));
+        // A coefficient that does not read still names its character.
+        let v: serde_json::Value = serde_json::from_str(&check(&["1", "2*", "3"])).unwrap();
+        assert_eq!((v["coefficient"].as_u64(), v["character"].as_u64()), (Some(2), Some(3)));
     }
 }

@@ -3,7 +3,7 @@
 
 use super::args::{optional_first, strings, u32_in};
 use super::js_err;
-use crate::{MaskCheckReport, ParametricMask, PresetReport, MAX_MASK_LEN};
+use crate::{MaskCheckReport, PresetReport, MAX_MASK_LEN};
 use wasm_bindgen::prelude::*;
 
 /// The library of masks from the literature, as a JSON array of `{"id", "name", "arity",
@@ -25,9 +25,12 @@ pub fn b_spline_preset(
     Ok(PresetReport::new(&crate::b_spline(arity, degree).map_err(js_err)?).to_json())
 }
 
-/// Checks a typed mask without building it: `{"ok": true, "parameter": "w" | null}` or
-/// `{"ok": false, "message", "coefficient" (1-based) | null, "character" (1-based) | null}`,
-/// so an editor can point at the character.
+/// Checks a typed mask without building it: whether `new UserMask(arity, coefficients, first)`
+/// takes it. `{"ok": true, "parameter": "w" | null}` or `{"ok": false, "message", "coefficient"
+/// (1-based) | null, "character" (1-based) | null}`, so an editor can point at the character. A
+/// mask without a parameter is checked whole, its sum included (`['1', '2', '3']`: "the
+/// coefficients sum to 6, not to the arity 2"); a mask with one has a sum that depends on the
+/// value, which is checked where the value is given (the constructor, `setValue`).
 #[wasm_bindgen(js_name = checkMask)]
 pub fn check_mask(
     #[wasm_bindgen(unchecked_param_type = "number")] arity: JsValue,
@@ -37,5 +40,5 @@ pub fn check_mask(
     let arity = u32_in(&arity, "arity", 2, crate::MAX_ARITY)?;
     let coefficients = strings(&coefficients, "coefficients", MAX_MASK_LEN as u32)?;
     let first = optional_first(&first, "first")?;
-    Ok(MaskCheckReport::new(ParametricMask::from_texts(arity, &coefficients, first)).to_json())
+    Ok(MaskCheckReport::of_texts(arity, &coefficients, first).to_json())
 }
