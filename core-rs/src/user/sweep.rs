@@ -93,6 +93,15 @@ impl SweepRow {
     }
 }
 
+/// `lo <= hi`, or an error saying which way a range goes.
+fn ordered(lo: &BigRational, hi: &BigRational) -> Result<()> {
+    if lo > hi {
+        let detail = format!("{lo} is above hi = {hi}: a range goes up from lo to hi");
+        return Err(Error::OutOfRange { what: "lo", detail });
+    }
+    Ok(())
+}
+
 /// `count` equally spaced exact values from `lo` to `hi` inclusive.
 ///
 /// Errors: `count` outside `2..=10_000`, or `lo > hi`.
@@ -103,9 +112,7 @@ pub fn sweep_values(lo: &BigRational, hi: &BigRational, count: usize) -> Result<
             detail: format!("{count} values, from {MIN_SWEEP_COUNT} to {MAX_SWEEP_COUNT} allowed"),
         });
     }
-    if lo > hi {
-        return Err(Error::OutOfRange { what: "sweep range", detail: format!("{lo} is above {hi}") });
-    }
+    ordered(lo, hi)?;
     let steps = BigInt::from(count - 1);
     Ok((0..count).map(|j| lo + (hi - lo) * BigRational::new(BigInt::from(j), steps.clone())).collect())
 }
@@ -244,11 +251,15 @@ pub fn boundaries(mask: &ParametricMask, rows: &[SweepRow]) -> Vec<Boundary> {
         .collect()
 }
 
-/// The class boundary between `lo` and `hi` (`lo <= hi`), bisected to [`BOUNDARY_TOLERANCE`];
-/// `None` when their certified classes agree.
-pub fn boundary_between(mask: &ParametricMask, lo: &BigRational, hi: &BigRational) -> Option<Boundary> {
+/// The class boundary between `lo` and `hi`, bisected to [`BOUNDARY_TOLERANCE`]; `None` when
+/// their certified classes agree.
+///
+/// Errors: `lo > hi` (as [`sweep_values`]), refused before anything is analysed; it answered
+/// `None`, "the same class on both sides", for a reversed range across a boundary.
+pub fn boundary_between(mask: &ParametricMask, lo: &BigRational, hi: &BigRational) -> Result<Option<Boundary>> {
+    ordered(lo, hi)?;
     let (below, above) = (smoothness_at(mask, lo), smoothness_at(mask, hi));
-    (below.continuity != above.continuity && lo <= hi).then(|| bisect(mask, &below, &above))
+    Ok((below.continuity != above.continuity).then(|| bisect(mask, &below, &above)))
 }
 
 /// Bisects between two values of different certified class, in exact rationals.
@@ -430,6 +441,15 @@ mod tests {
         assert_eq!(floor_log2(&q(7, 2)), 1);
         assert_eq!(floor_log2(&q(8, 1)), 3);
         assert_eq!(floor_log2(&q(17, 2)), 3);
+    }
+
+    #[test]
+    fn a_reversed_range_is_refused_not_read_as_one_class() {
+        let m = ParametricMask::parse(2, "-w, 0, 1/2+w, 1, 1/2+w, 0, -w", None).unwrap();
+        let e = boundary_between(&m, &q(1, 4), &q(1, 8)).unwrap_err().to_string();
+        assert_eq!(e, "lo out of range: 1/4 is above hi = 1/8: a range goes up from lo to hi");
+        assert_eq!(sweep_values(&q(1, 4), &q(1, 8), 3).unwrap_err().to_string(), e);
+        assert!(boundary_between(&m, &q(1, 8), &q(1, 4)).unwrap().is_some());
     }
 
     #[test]

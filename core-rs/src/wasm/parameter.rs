@@ -82,7 +82,8 @@ impl UserMask {
     /// [`crate::MAX_BISECTION_STEPS`] analyses: `{"low", "high", "low_f64", "high_f64", "below",
     /// "above", "within_tolerance", "proven", "at_low", "at_high"}` (`proven`: the class itself
     /// changes, not only what is proven; `at_low`, `at_high`: the rows at the ends, as
-    /// `smoothnessAt`), or `null` when both sides have the same class.
+    /// `smoothnessAt`), or `null` when both sides have the same class. Throws when `lo` is above
+    /// `hi` (as `sweepValues`).
     #[wasm_bindgen(js_name = boundaryBetween)]
     pub fn boundary_between(
         &self,
@@ -91,6 +92,7 @@ impl UserMask {
     ) -> Result<String, JsError> {
         let (lo, hi) = self.range(&lo, &hi)?;
         Ok(crate::boundary_between(&self.typed, &lo, &hi)
+            .map_err(js_err)?
             .map_or_else(|| "null".to_string(), |b| BoundaryReport::new(&b).to_json()))
     }
 }
