@@ -229,26 +229,20 @@ fn a_boundary_far_out_is_bracketed_in_bounded_steps_and_printed_as_numbers() {
     assert!(stderr.lines().nth(1).unwrap_or_default().contains("C^0 is neither proven nor refuted"), "{stderr}");
 }
 
-/// Near w = 0 the 4-point scheme's bounds bracket 1: C^1 (true for every small w > 0) is proven
-/// only from about 3/5120, and the line on stderr says that what changes there is what is proven.
+/// Both class changes of the 4-point scheme are proven (C^0 at w = 0, C^1 for 0 < w < 0.19273,
+/// C^0 beyond), so nothing is said on stderr. (Its bounds bracketed 1 below w of about 3/5120 while
+/// the difference scheme was restricted in a badly conditioned basis; the line on stderr for a limit
+/// of the proof is checked with the mask far out above.)
 #[test]
-fn a_limit_of_what_is_proven_is_said_on_stderr() {
+fn proven_boundaries_say_nothing_on_stderr() {
     let args = ["sweep", "--arity", "2", "--mask", "-w,0,1/2+w,1,1/2+w,0,-w", "--param", "w=0:1/4:21", "--boundaries"];
     let out = run(&args, b"");
     let (stdout, stderr) = (String::from_utf8_lossy(&out.stdout), String::from_utf8_lossy(&out.stderr));
     assert_eq!(out.status.code(), Some(0), "{stderr}");
-    assert_eq!(stdout.lines().filter(|l| l.ends_with(",false")).count(), 1, "{stdout}");
-    assert_eq!(stderr.lines().count(), 1, "{stderr}");
-    let line = stderr.lines().next().unwrap_or_default();
-    assert!(
-        line.starts_with("asub sweep: between 0.00048828125 and 0.0005859375 only what the analysis proves"),
-        "{line}"
-    );
-    assert!(
-        line.contains("C^1 is proven at 0.0005859375; at 0.00048828125 C^1 is neither proven nor refuted"),
-        "{line}"
-    );
-    assert!(line.contains("(Hölder bounds [0.99") && line.contains("the search used its whole work"), "{line}");
+    let rows: Vec<&str> = stdout.lines().collect();
+    assert_eq!(rows.len(), 3, "{stdout}");
+    assert!(rows[1].starts_with("0,") && rows[1].ends_with(",0,1,true") && rows[2].ends_with(",1,0,true"), "{stdout}");
+    assert_eq!(stderr, "", "{stderr}");
 }
 
 /// The case that ran for minutes: 1040 analyses, the bracket halved from 2.5e307 to 1e-4. About

@@ -93,13 +93,11 @@ fn four_point_c1_range_of_hechler_moessner_reif() {
     let start = located(&found, 0, 1);
     assert_eq!(start.len(), 1, "{found:?}");
     assert!(start[0].0 >= 0.0 && start[0].1 < 0.02, "{start:?}");
-    // ... but that is where the proof of C^1 ends, not the class (C^1 for every small w > 0,
-    // Dyn, Gregory and Levin 1987): below it the bounds bracket 1, C^1 neither proven nor refuted.
-    assert_eq!(proven(&found, 0, 1), [false]);
+    // ... and the class itself changes there: C^0 at w = 0 (linear interpolation, "C^0, not C^1"),
+    // C^1 for every small w > 0 (Dyn, Gregory and Levin 1987), proven right above 0.
+    assert_eq!(proven(&found, 0, 1), [true]);
     let b = found.iter().find(|b| b.above == 1).unwrap();
-    assert!(!b.at_low.settled() && b.at_low.not_continuity == Some(2), "{b:?}");
-    let (lower, upper) = (b.at_low.holder_lower.unwrap(), b.at_low.holder_upper.unwrap());
-    assert!(lower < 1.0 && 1.0 < upper, "{lower} {upper}");
+    assert!(b.at_low.settled() && b.at_high.settled() && b.at_low.class == "C^0, not C^1", "{b:?}");
 }
 
 #[test]
