@@ -87,6 +87,8 @@ test.describe('3D view: space curves', () => {
     await expect(preset).toHaveValue('');
     await expect.poll(() => Number(param(page, 'yaw'))).toBeCloseTo(after.yaw, 6);
     await expect.poll(() => Number(param(page, 'pitch'))).toBeCloseTo(after.pitch, 6);
+    // Hundredths of a degree: a drag's 0.4 degrees a pixel wrote -43.900000000000006 before.
+    for (const k of ['yaw', 'pitch']) expect(param(page, k)).toMatch(/^-?\d+(\.\d{1,2})?$/);
     await page.reload();
     await expect(page.getByTestId('refined-curve')).toHaveAttribute('data-point-count', '648');
     const restored = await camera(page);
@@ -102,6 +104,8 @@ test.describe('3D view: space curves', () => {
     await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
     await page.mouse.wheel(0, -300);
     await expect.poll(async () => (await camera(page)).zoom).toBeGreaterThan(1);
+    // Four significant digits in the link, not the wheel's exp(...) to the last bit.
+    await expect.poll(() => param(page, 'zoom')).toMatch(/^\d\.\d{1,3}$|^\d{2}\.\d{1,2}$/);
     await page.getByTestId('space-reset').click();
     // Viviani's own camera: the figure-eight of Fig. 5.
     expect(await camera(page)).toEqual({ yaw: 70, pitch: 20, zoom: 1 });

@@ -142,6 +142,23 @@ export function orbit(camera: Camera, dx: number, dy: number, degreesPerPixel = 
   };
 }
 
+/**
+ * The camera as the view keeps it and writes it into the link: angles to a hundredth of a degree,
+ * zoom to four significant digits. A drag moves the angles by 0.4 degrees a pixel and the wheel
+ * multiplies the zoom by exp(-dy / 667), so that unrounded a link read `yaw=-42.699999999999996`
+ * and `zoom=1.2840254166877414`; a hundredth of a degree and a ten-thousandth of the zoom move no
+ * point of a panel by a visible fraction of a pixel.
+ */
+export function tidyCamera(camera: Camera): Camera {
+  const hundredths = (x: number) => Math.round(x * 100) / 100 || 0;
+  return {
+    ...camera,
+    yaw: wrapYaw(hundredths(camera.yaw)),
+    pitch: clampPitch(hundredths(camera.pitch)),
+    zoom: clampZoom(Number(camera.zoom.toPrecision(4))),
+  };
+}
+
 /** The reset button: the given default angles (the curve's own) at zoom 1, the chosen projection kept. */
 export function resetCamera(camera: Camera, angles: { yaw: number; pitch: number } = DEFAULT_CAMERA): Camera {
   return { ...DEFAULT_CAMERA, ...angles, projection: camera.projection };

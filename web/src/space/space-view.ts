@@ -34,9 +34,9 @@ import {
   viewportOf,
 } from './panels';
 import { createPointTable, type PointTable } from './point-table';
-import { cameraMap, type Projector } from './projection';
+import { cameraMap, type Projector, tidyCamera } from './projection';
 import { contextWireframes, type Polyline } from './scene';
-import { cameraOf, curveSpec, type SpaceViewState, sanitizeState } from './state';
+import { cameraOf, curveSpec, type SpaceViewState, sanitizeState, withCamera } from './state';
 import { type SpaceViewHandle, type SpaceViewOptions, wasmSchemeFactory } from './view-handle';
 import { panelDisplay, WorkerLevels } from './worker-levels';
 
@@ -135,7 +135,7 @@ class SpaceView implements SpaceViewHandle {
   }
 
   private commitCamera(next: SpaceViewState): void {
-    this.state = next;
+    this.state = withCamera(next, tidyCamera(cameraOf(next)));
     this.updateCameraAttributes();
     this.controls.updateCamera(next);
     this.scheduleDraw();

@@ -4,6 +4,7 @@ import {
   apply,
   type Camera,
   clampPitch,
+  clampZoom,
   DEFAULT_CAMERA,
   determinant,
   IDENTITY,
@@ -21,6 +22,7 @@ import {
   rotationX,
   rotationY,
   rotationZ,
+  tidyCamera,
   transpose,
   type Vec3,
   viewRotation,
@@ -158,6 +160,28 @@ describe('the turntable camera (MATLAB view(az, el) conventions)', () => {
       ...DEFAULT_CAMERA,
       projection: 'persp',
     });
+  });
+
+  it('keeps the camera to a hundredth of a degree and four digits of zoom, within its limits', () => {
+    const dragged = orbit(orbit(DEFAULT_CAMERA, 13, -7), 3, 1);
+    expect(String(dragged.yaw)).toBe('-43.900000000000006'); // what a link held before
+    const tidy = tidyCamera({ ...dragged, zoom: zoomByWheel(1, -167) });
+    expect(tidy).toEqual({ yaw: -43.9, pitch: 27.6, zoom: 1.285, projection: 'ortho' });
+    expect(tidyCamera({ ...DEFAULT_CAMERA, yaw: 180.004, pitch: -0.001, zoom: MAX_ZOOM * 1.00001 })).toEqual({
+      ...DEFAULT_CAMERA,
+      yaw: 180,
+      pitch: 0,
+      zoom: MAX_ZOOM,
+    });
+    expect(Object.is(tidyCamera({ ...DEFAULT_CAMERA, pitch: -0.001 }).pitch, 0)).toBe(true);
+    fc.assert(
+      fc.property(fc.double({ min: -1e4, max: 1e4, noNaN: true }), fc.double({ min: 1e-3, max: 1e3 }), (a, z) => {
+        const t = tidyCamera({ ...DEFAULT_CAMERA, yaw: a, pitch: a, zoom: z });
+        expect(tidyCamera(t)).toEqual(t);
+        expect(String(t.yaw).length).toBeLessThanOrEqual(7);
+        expect(t.zoom).toBe(clampZoom(t.zoom));
+      }),
+    );
   });
 
   it('zooms exponentially within limits', () => {
