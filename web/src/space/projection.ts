@@ -153,7 +153,8 @@ export function tidyCamera(camera: Camera): Camera {
   const hundredths = (x: number) => Math.round(x * 100) / 100 || 0;
   return {
     ...camera,
-    yaw: wrapYaw(hundredths(camera.yaw)),
+    // Wrapped before it is rounded: wrapping a rounded yaw (9999.99) rounds again (279.9899999999998).
+    yaw: wrapYaw(hundredths(wrapYaw(camera.yaw))),
     pitch: clampPitch(hundredths(camera.pitch)),
     zoom: clampZoom(Number(camera.zoom.toPrecision(4))),
   };

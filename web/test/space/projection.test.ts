@@ -181,6 +181,7 @@ describe('the turntable camera (MATLAB view(az, el) conventions)', () => {
         expect(String(t.yaw).length).toBeLessThanOrEqual(7);
         expect(t.zoom).toBe(clampZoom(t.zoom));
       }),
+      { numRuns: 2000 },
     );
   });
 
