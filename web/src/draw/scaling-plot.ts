@@ -9,7 +9,7 @@ import { line } from 'd3-shape';
 import type { ScalingCurve, Series } from '../core/scaling-curves';
 import { minusSign } from '../ui/format';
 
-import { SVG_NS } from '../ui/svg';
+import { SVG_NS, svgStyle } from '../ui/svg';
 export const CURVE_COLORS = ['#1d3f8f', '#c2410c', '#15803d', '#7e22ce', '#b91c1c', '#0e7490'];
 export const MASK_COLOR = '#222222';
 
@@ -30,6 +30,20 @@ export interface PlotOptions {
 }
 
 const MARGIN = { top: 10, right: 14, bottom: 30, left: 46 };
+
+/** The plot's look, inside the SVG (see svgStyle): the page's font, so the file looks as the screen does. */
+const PLOT_CSS = [
+  "svg.scaling-plot { font-family: system-ui, -apple-system, 'Segoe UI', sans-serif; font-size: 11px; }",
+  'svg.scaling-plot { color: #1d2330; }',
+  'svg.scaling-plot path.curve { fill: none; stroke-width: 1.8; }',
+  'svg.scaling-plot.compact path.curve { stroke-width: 1.4; }',
+  'svg.scaling-plot line.zero { stroke: #c9cdd8; }',
+  'svg.scaling-plot line.support-mark { stroke-dasharray: 3 3; stroke-width: 1; opacity: 0.7; }',
+  'svg.scaling-plot text.support-label { font-size: 12px; font-weight: 600; }',
+  'svg.scaling-plot text.axis-label { font-size: 14px; font-style: italic; }',
+  "svg.scaling-plot text.axis-label { font-family: 'DejaVu Serif', Georgia, serif; }",
+  'svg.scaling-plot .legend text { font-size: 12px; }',
+].join('\n');
 const GAP = 26;
 
 function extent(series: readonly Series[]): [number, number] {
@@ -241,6 +255,7 @@ export function scalingPlotSvg(curves: readonly PlotCurve[], opt: PlotOptions): 
     .attr('height', totalHeight)
     .attr('class', `scaling-plot${opt.compact ? ' compact' : ''}`)
     .attr('role', 'img');
+  svg.append(svgStyle(PLOT_CSS));
   const lo = Math.min(...curves.map((c) => c.supportValues[0]));
   const hi = Math.max(...curves.map((c) => c.supportValues[1]));
   const pad = Math.max(0.25, (hi - lo) * 0.04);

@@ -5,16 +5,18 @@
 import './export.css';
 import { familyMask, trimmedUserMask } from '../core/family-mask';
 import { drawingSchemeOf, drawnOldPoints, schemeOf } from '../core/schemes';
-import { familyLayout, layoutCsv, layoutLatex } from '../scaling';
+import { familyLayout, layoutCsv, layoutLatex, shownPlot } from '../scaling';
 import { type AppState, drawnMask, type MaskAtValue, type ViewName } from '../state/state';
 import { h, NoticeSlot, setProp } from '../ui/dom';
 import { formatCount } from '../ui/format';
 import { downloadBlob, downloadText } from './download';
 import { curve3dFromState, type MaskSource, points2d, scene2dFromState } from './from-state';
-import { maskFileName } from './names';
+import { maskFileName, plotFileStem } from './names';
 import { objPolyline } from './obj';
-import { renderPng } from './png';
+import { plotSvgFile } from './plot-file';
+import { PNG_SCALE, renderPng } from './png';
 import { pointsCsv, pointsJson } from './points';
+import { svgToPng } from './raster';
 import { finestCount } from './scene2d';
 import { described, maskName, maskTableFile } from './subject';
 import { buildSvg, SVG_WARN_POINTS } from './svg';
@@ -22,8 +24,13 @@ import { buildSvg, SVG_WARN_POINTS } from './svg';
 type Format = 'svg' | 'png' | 'csv' | 'json' | 'obj' | 'mask-tex' | 'mask-csv';
 
 const BUTTONS: readonly { format: Format; label: string; title: string; views: readonly ViewName[] }[] = [
-  { format: 'svg', label: 'SVG', title: 'The picture as a standalone SVG (every point, no decimation)', views: ['2d'] },
-  { format: 'png', label: 'PNG 2×', title: 'The picture as a PNG at twice the screen size', views: ['2d'] },
+  {
+    format: 'svg',
+    label: 'SVG',
+    title: 'The picture as a standalone SVG (every point, no decimation)',
+    views: ['2d', 'scaling'],
+  },
+  { format: 'png', label: 'PNG 2×', title: 'The picture as a PNG at twice the screen size', views: ['2d', 'scaling'] },
   {
     format: 'csv',
     label: 'Points CSV',
@@ -86,6 +93,17 @@ function saveTables(format: 'mask-tex' | 'mask-csv', s: AppState): void {
   downloadText(text, maskFileName(s.points, s.arity, ext), type);
 }
 
+/** The scaling view's plot as shown, as an SVG or a PNG (the other formats are not offered there). */
+async function savePlot(format: Format, s: AppState): Promise<null> {
+  const plot = shownPlot(s);
+  if (!plot) throw new Error('the plot is not drawn yet; try again when it is');
+  const file = plotSvgFile({ markup: new XMLSerializer().serializeToString(plot.svg), ...plot });
+  const stem = plotFileStem(plot, s.points, s.deriv, drawnMask(s));
+  if (format === 'svg') downloadText(file, `${stem}.svg`, 'image/svg+xml');
+  else if (format === 'png') downloadBlob(await svgToPng(file, PNG_SCALE), `${stem}.png`);
+  return null;
+}
+
 export class ExportPanel {
   readonly el: HTMLElement;
   private buttons = new Map<Format, HTMLButtonElement>();
@@ -111,7 +129,9 @@ export class ExportPanel {
   update(s: AppState): void {
     for (const b of BUTTONS) {
       const button = this.buttons.get(b.format);
-      if (button) setProp(button, 'hidden', !b.views.includes(s.view));
+      // Tables I/II are no picture: their files are the mask buttons'.
+      const noPicture = s.view === 'scaling' && s.tab === 'mask' && (b.format === 'svg' || b.format === 'png');
+      if (button) setProp(button, 'hidden', !b.views.includes(s.view) || noPicture);
     }
   }
 
@@ -132,6 +152,7 @@ export class ExportPanel {
       saveTables(format, s);
       return null;
     }
+    if (s.view === 'scaling') return savePlot(format, s);
     if (s.view === '3d') {
       const curve = curve3dFromState(s, schemeOf, maskScheme);
       const about = described(s, curve.schemeName, exactMask);

@@ -57,3 +57,22 @@ export function maskExportFileName(m: MaskAtValue, level: number, ext: string): 
 export function maskTableFileName(m: MaskAtValue, ext: string): string {
   return `${maskSlug(m)}-table.${ext}`;
 }
+
+/**
+ * A plot's file-name stem: "ternary-3pt-phi" (one arity), "3pt-phi-a2-3-4" (several overlaid), with
+ * "-d1" or "-d2" when the derivatives' panels are drawn; a drawn mask's "mask-a2-phi"; the smoothness
+ * plot's "smoothness-against-arity" (the whole family's, whatever is drawn).
+ */
+export function plotFileStem(
+  plot: { kind: 'phi' | 'smoothness'; arities: readonly number[] },
+  points: number,
+  deriv: number,
+  mask: MaskAtValue | null,
+): string {
+  if (plot.kind === 'smoothness') return 'smoothness-against-arity';
+  const panels = deriv > 0 ? `-d${deriv}` : '';
+  if (mask) return `${maskSlug(mask)}-phi${panels}`;
+  const [only, ...more] = plot.arities;
+  if (only !== undefined && more.length === 0) return `${schemeSlug(points, only)}-phi${panels}`;
+  return `${points}pt-phi-a${plot.arities.join('-')}${panels}`;
+}

@@ -9,7 +9,7 @@ import { bound, classText, estimate } from '../core/analysis-report';
 import { maskName } from '../state/mask-name';
 import { type MaskAtValue, maskParameter } from '../state/state';
 import { h } from '../ui/dom';
-import { SVG_NS } from '../ui/svg';
+import { SVG_NS, svgStyle } from '../ui/svg';
 import { SMOOTHNESS_ROWS, type SmoothnessRow, seriesByPoints } from './smoothness-data';
 
 const COLORS: Record<number, string> = { 3: '#1d3f8f', 5: '#c2410c', 4: '#15803d', 6: '#7e22ce' };
@@ -140,6 +140,19 @@ function drawSeries(
   return color;
 }
 
+/** The plot's look, inside the SVG (see svgStyle), so that an exported file looks as the screen does. */
+const SMOOTH_CSS = [
+  "svg.smooth-plot { font-family: system-ui, -apple-system, 'Segoe UI', sans-serif; font-size: 11px; }",
+  'svg.smooth-plot { color: #1d2330; }',
+  'svg.smooth-plot path { fill: none; stroke-width: 2; }',
+  'svg.smooth-plot path.sobolev { stroke-dasharray: 5 4; stroke-width: 1.4; }',
+  'svg.smooth-plot line.bound { stroke-width: 4; stroke-linecap: round; opacity: 0.6; }',
+  'svg.smooth-plot line.grid { stroke: #e3e6ee; }',
+  'svg.smooth-plot circle.current { stroke: #000; stroke-width: 1.5; }',
+  'svg.smooth-plot .legend-holder { stroke: #333; stroke-width: 2; }',
+  'svg.smooth-plot .legend-sobolev { stroke: #333; stroke-width: 1.4; stroke-dasharray: 5 4; }',
+].join('\n');
+
 export function smoothnessPlot(
   rows: readonly SmoothnessRow[],
   current: { points: number; arity: number },
@@ -156,6 +169,7 @@ export function smoothnessPlot(
     .attr('data-testid', 'smoothness-plot')
     .attr('role', 'img')
     .attr('aria-label', 'Hölder and Sobolev exponents against the arity a, one line per N');
+  svg.append(svgStyle(SMOOTH_CSS));
   const x = scaleLinear()
     .domain([2, 25])
     .range([margin.left, width - margin.right]);

@@ -12,3 +12,14 @@ export function svgEl<K extends keyof SVGElementTagNameMap>(
   for (const [k, v] of Object.entries(attrs)) el.setAttribute(k, String(v));
   return el;
 }
+
+/**
+ * A `<style>` inside an SVG: the picture's look travels with it into an exported file, where the
+ * page's stylesheets do not (as Observable Plot's figures carry theirs). In the page its rules apply
+ * document-wide, so they are scoped by the picture's class.
+ */
+export function svgStyle(css: string): SVGStyleElement {
+  const el = svgEl('style');
+  el.textContent = css;
+  return el;
+}
