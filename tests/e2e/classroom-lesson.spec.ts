@@ -197,6 +197,28 @@ test('a number on its way in is not called "not a number" before the field is le
   await expect(page.locator('#side-panel').getByText('is not a number')).toHaveCount(0);
   await page.keyboard.press('Tab');
   await expect(page.locator('#side-panel').getByText('is not a number')).toHaveCount(1);
-  // The "1" applied level 1 as it was typed (the field follows each keystroke that reads as a number).
-  await expect(levels).toHaveValue('1');
+  // The "1" waited for a pause in the typing, and "1e" came before it: the level stayed 2.
+  await expect(levels).toHaveValue('2');
+  expect(new URL(page.url()).searchParams.get('lv')).toBe('2');
+});
+
+test('typed digits wait for a pause: typing 10 asks for level 10, not 1 on the way; a step applies at once', async ({
+  page,
+}) => {
+  await page.goto('./?view=2d&pts=4&a=2&lv=2&closed=1&p=0,0;3,0;3,3;0,3');
+  const levels = page.getByTestId('scheme-levels');
+  await expect(page.getByTestId('refined-curve')).toHaveAttribute('data-point-count', '16');
+  await levels.click();
+  await page.keyboard.press('Control+a');
+  await page.keyboard.type('10'); // "1", then "10", a keystroke apart
+  await expect(page.getByTestId('refined-curve')).toHaveAttribute('data-point-count', String(4 * 2 ** 10));
+  expect(new URL(page.url()).searchParams.get('lv')).toBe('10');
+  // One step in the history: undo goes back to level 2, not to a level 1 nobody asked for.
+  await page.getByTestId('undo').click();
+  await expect(levels).toHaveValue('2');
+  await expect(page.getByTestId('refined-curve')).toHaveAttribute('data-point-count', '16');
+  // The arrow keys step the field, each step applied (at once: web/test/ui/number-field.test.ts).
+  await levels.focus();
+  await page.keyboard.press('ArrowUp');
+  await expect(page.getByTestId('refined-curve')).toHaveAttribute('data-point-count', '32');
 });

@@ -39,3 +39,32 @@ export function keptUnlessNumber(
 export function stillTyping(input: HTMLInputElement): boolean {
   return input.value === '';
 }
+
+/** How long typed digits wait for the next keystroke before they are applied (keystrokes come 100-300 ms apart). */
+export const TYPING_PAUSE_MS = 350;
+
+/**
+ * Calls `apply` for the field's input events: at once for a step (its spin buttons and arrow keys,
+ * which fire a plain `Event`), after a pause in the typing for typed text (an `InputEvent`), so that
+ * typing 12 does not ask for level 1 on the way, nor 99999 for 9, 99 and 999; nothing while the text
+ * reads as no number yet ({@link stillTyping}). Its `cancel` drops a wait: a change event (the field
+ * left, or Enter) applies the field itself.
+ */
+export function whenTypingPauses(
+  input: HTMLInputElement,
+  apply: () => void,
+  pauseMs = TYPING_PAUSE_MS,
+): { cancel(): void } {
+  let timer: ReturnType<typeof setTimeout> | undefined;
+  const cancel = (): void => {
+    clearTimeout(timer);
+    timer = undefined;
+  };
+  input.addEventListener('input', (e) => {
+    cancel();
+    if (stillTyping(input)) return;
+    if (typeof InputEvent !== 'undefined' && e instanceof InputEvent) timer = setTimeout(apply, pauseMs);
+    else apply();
+  });
+  return { cancel };
+}

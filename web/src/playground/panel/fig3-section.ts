@@ -3,7 +3,7 @@
 import { fig3Problem } from '../../draw/fig3';
 import type { AppState } from '../../state/state';
 import { h, NoticeSlot, setText } from '../../ui/dom';
-import { noNumber, stillTyping } from '../../ui/number-field';
+import { noNumber, whenTypingPauses } from '../../ui/number-field';
 import type { PlaneActions } from '../plane-actions';
 import { type Section, section } from './parts';
 
@@ -42,9 +42,13 @@ export class Fig3Section implements Section {
     this.on.addEventListener('change', () => this.onChange());
     // While typing, an empty field waits for the number; left empty or holding no number, it
     // shows the construction's value again and the notice says so (it asked for polygon 0, vertex 0).
+    // Typed digits wait for a pause (see whenTypingPauses); a step of the spin buttons applies at once.
     for (const field of [this.shape, this.vertex]) {
-      field.addEventListener('input', () => this.on.checked && !stillTyping(field) && this.onChange(false));
-      field.addEventListener('change', () => this.on.checked && this.onChange(true));
+      const typed = whenTypingPauses(field, () => this.on.checked && this.onChange(false));
+      field.addEventListener('change', () => {
+        typed.cancel();
+        if (this.on.checked) this.onChange(true);
+      });
     }
   }
 

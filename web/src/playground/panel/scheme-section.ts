@@ -4,7 +4,7 @@ import type { SchemeInfo } from '../../core/schemes';
 import { maskName } from '../../state/mask-name';
 import { type AppState, drawnMask, MAX_ARITY, MAX_LEVELS, MIN_ARITY } from '../../state/state';
 import { h, NoticeSlot, setProp, setText } from '../../ui/dom';
-import { holdsNumber, keptUnlessNumber, stillTyping } from '../../ui/number-field';
+import { holdsNumber, keptUnlessNumber, whenTypingPauses } from '../../ui/number-field';
 import type { PlaneActions } from '../plane-actions';
 import { pointsSelect, type Section, section } from './parts';
 
@@ -50,14 +50,17 @@ export class SchemeSection implements Section {
     });
     // While typing, an empty field waits for the number; left empty or holding no number, the
     // field shows the scheme's value again and the notice says why.
-    this.arityIn.addEventListener('input', () => {
-      if (!stillTyping(this.arityIn)) this.onScheme(false);
+    // Typed digits wait for a pause (see whenTypingPauses); a step of the spin buttons applies at once.
+    const arityTyped = whenTypingPauses(this.arityIn, () => this.onScheme(false));
+    this.arityIn.addEventListener('change', () => {
+      arityTyped.cancel();
+      this.onScheme(true);
     });
-    this.arityIn.addEventListener('change', () => this.onScheme(true));
-    this.levelsIn.addEventListener('input', () => {
-      if (!stillTyping(this.levelsIn)) this.onLevels(false);
+    const levelsTyped = whenTypingPauses(this.levelsIn, () => this.onLevels(false));
+    this.levelsIn.addEventListener('change', () => {
+      levelsTyped.cancel();
+      this.onLevels(true);
     });
-    this.levelsIn.addEventListener('change', () => this.onLevels(true));
   }
 
   private onScheme(left: boolean): void {
