@@ -68,22 +68,30 @@ export function noSumRuleNote(c: NotedCurve): string {
   );
 }
 
-/** What φ″'s largest jump does from one level to the next, and what that says of φ′ (numerical evidence). */
-export function kinkNote(c: ScalingCurve): string {
+/**
+ * What φ″'s largest jump does from one level to the next, and what that says of φ′ (numerical
+ * evidence). For a typed mask (`typed`) the plot does not know whether there is a φ at all (a sum
+ * rule does not make a scheme converge; the class is the analysis panel's), so the note measures the
+ * cascade's second divided differences and says what they mean only where the scheme converges.
+ */
+export function kinkNote(c: ScalingCurve, typed = false): string {
   const j = c.secondJump;
   if (!j || !c.sumRule) return '';
   const ratio = j.before > 0 ? j.here / j.before : 1;
-  const verdict =
+  const [trend, consequence] =
     ratio > 1.1
-      ? `it grows (× ${ratio.toFixed(2)} per level): φ′ is not even bounded there, so φ is not C¹`
+      ? [`it grows (× ${ratio.toFixed(2)} per level)`, 'φ′ is not even bounded there, so φ is not C¹']
       : ratio > 0.9
-        ? 'it stays put: φ′ jumps (a kink), so φ is not C¹'
-        : `it shrinks (× ${ratio.toFixed(2)} per level): no jump of φ′ shows`;
-  return (
-    `${c.label}: max |φ″|·h = ${j.before.toFixed(4)} at level ${c.level - 1}, ${j.here.toFixed(4)} at level ` +
-    `${c.level}; ` +
-    `${verdict}. (Numerical evidence; the class in the analysis panel is the proof.)`
-  );
+        ? ['it stays put', 'φ′ jumps (a kink), so φ is not C¹']
+        : [`it shrinks (× ${ratio.toFixed(2)} per level)`, 'no jump of φ′ shows'];
+  const measured = typed ? 'max |second divided difference|·h of the cascade' : 'max |φ″|·h';
+  const before = `${j.before.toFixed(4)} at level ${c.level - 1}`;
+  const figures = `${measured} = ${before}, ${j.here.toFixed(4)} at level ${c.level}`;
+  const meaning = typed
+    ? `${trend}: where the scheme converges (a class of C^0 or better in the analysis panel), ${consequence}; ` +
+      'where the analysis proves no continuous limit, there is no φ and no φ′ to speak of'
+    : `${trend}: ${consequence}`;
+  return `${c.label}: ${figures}; ${meaning}. (Numerical evidence; the class in the analysis panel is the proof.)`;
 }
 
 /**

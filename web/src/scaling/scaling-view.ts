@@ -234,7 +234,7 @@ class ScalingView implements MountedView {
     }
     if (await stale()) return;
     this.showPlot(s, curves, arities);
-    if (s.deriv === 2) notes.push(...curves.map(kinkNote).filter((t) => t !== ''));
+    if (s.deriv === 2) notes.push(...curves.map((c) => kinkNote(c, c === typed)).filter((t) => t !== ''));
     notes.push(...cascadeNotes(curves, typed), 'Dashed verticals: the support, with its exact ends.');
     const ignored = drawn ? overlayNote(s.scalingArities, s.points, maskName(drawn)) : null;
     this.plotNotes.replaceChildren(

@@ -97,6 +97,20 @@ describe('the curve of a typed mask with a sum rule whose cascade does not conve
     expect(both[0]).toContain('the dashed curve is level 4 of the cascade');
   });
 
+  it('reads its second differences as evidence about φ′ only where the scheme converges', () => {
+    const c = maskCurve(tension.arity, tension.coefficients, tension.first, 5, 2, 'your mask (a = 2, w = 1)', '1');
+    expect(c.secondJump).not.toBeNull();
+    const note = kinkNote(c, true);
+    expect(note).toMatch(/^your mask \(a = 2, w = 1\): max \|second divided difference\|·h of the cascade = /);
+    expect(note).toContain(': where the scheme converges (a class of C^0 or better in the analysis panel), ');
+    expect(note).toContain('where the analysis proves no continuous limit, there is no φ and no φ′ to speak of.');
+    expect(note).not.toContain('max |φ″|');
+    // The family's curves are the paper's convergent schemes: their note speaks of φ′ plainly.
+    const family = kinkNote(schemeCurve(3, 3, 5, 2));
+    expect(family).toMatch(/^a = 3: max \|φ″\|·h = [\d.]+ at level 4, [\d.]+ at level 5; it (grows|stays put|shrinks)/);
+    expect(family).not.toContain('where the scheme converges');
+  });
+
   it('leaves the family alone, whose curves are the paper’s schemes', () => {
     expect(cascadeNotes([schemeCurve(3, 3, 4, 0)])[0]).toBe(
       'The cascade: the delta sequence refined L times, convolved with φ at the integers where the mask is not ' +
