@@ -212,7 +212,7 @@ test('typed digits wait for a pause: typing 10 asks for level 10, not 1 on the w
   await page.keyboard.press('Control+a');
   await page.keyboard.type('10'); // "1", then "10", a keystroke apart
   await expect(page.getByTestId('refined-curve')).toHaveAttribute('data-point-count', String(4 * 2 ** 10));
-  expect(new URL(page.url()).searchParams.get('lv')).toBe('10');
+  await expect.poll(() => new URL(page.url()).searchParams.get('lv')).toBe('10');
   // One step in the history: undo goes back to level 2, not to a level 1 nobody asked for.
   await page.getByTestId('undo').click();
   await expect(levels).toHaveValue('2');
