@@ -20,6 +20,15 @@ export interface Paint {
   readonly dash?: readonly number[];
   readonly fill?: string;
   readonly opacity?: number;
+  /** The fill's own opacity, in place of `opacity` (the stroke keeps `opacity`). */
+  readonly fillOpacity?: number;
+  /** Line ends; absent: round (the 2D picture's, and the SVG root's default). */
+  readonly cap?: 'round' | 'butt';
+  /**
+   * A stroke of this colour and width drawn first, under the path's own: opaque, solid, butt ends
+   * (a gap the background's colour cuts into what lies behind, as the 3D curves have).
+   */
+  readonly halo?: { readonly stroke: string; readonly width: number };
 }
 
 export interface TextStyle {
@@ -29,12 +38,22 @@ export interface TextStyle {
   readonly italic: boolean;
   /** A halo of this colour behind the glyphs, so that labels stay readable over lines. */
   readonly halo?: string;
+  /** Where x is: the text's start (absent) or middle. */
+  readonly anchor?: 'start' | 'middle';
+  /** Where y is: the alphabetic baseline (absent), the middle or the top of the em box. */
+  readonly baseline?: 'alphabetic' | 'middle' | 'top';
+  readonly opacity?: number;
 }
 
 /** What surfaces that keep elements (SVG) attach to them: a class and data-* attributes. */
 export interface Tag {
   readonly class?: string;
   readonly data?: Readonly<Record<string, string | number>>;
+  /**
+   * A group's own frame (groups only): its drawing is moved to (x, y) and clipped to the
+   * width x height rectangle there, as a 3D panel in a picture of several.
+   */
+  readonly frame?: { readonly x: number; readonly y: number; readonly width: number; readonly height: number };
 }
 
 export interface Surface {

@@ -1,6 +1,7 @@
 // The 3D view's panels, as Figs. 5 and 6 (a)-(d): the control polygon, then each shown level over
 // it, every panel through the same camera. What each panel holds and how it is drawn.
 
+import { canvasSurface } from '../draw/canvas-surface';
 import { boundingRadius, type CurveSpec } from './curves';
 import type { SpaceGeometry } from './geometry';
 import { type Camera, makeProjector, type Projector, type Viewport } from './projection';
@@ -14,7 +15,7 @@ export interface Panel {
   readonly level: number;
 }
 
-const BACKGROUND = '#ffffff';
+export const BACKGROUND = '#ffffff';
 const PANEL_LETTERS = 'abcdefgh';
 
 /** What the panels draw besides the geometry. */
@@ -65,7 +66,12 @@ export const pageData =
     return coords ? { coords, count: coords.length / 3 } : undefined;
   };
 
-export function panelLabel(index: number, p: Panel, g: SpaceGeometry, data: PanelData = pageData(g)): string {
+export function panelLabel(
+  index: number,
+  p: Pick<Panel, 'level'>,
+  g: SpaceGeometry,
+  data: PanelData = pageData(g),
+): string {
   const letter = PANEL_LETTERS[index] ?? '?';
   if (p.level === 0) return `(${letter}) control polygon, ${g.control.length / 3} points`;
   const refined = data(p.level);
@@ -111,20 +117,33 @@ export function projectorFor(size: { width: number; height: number }, camera: Ca
   return makeProjector(camera, viewportOf(size, curve));
 }
 
-function panelContent(level: number, label: string, g: SpaceGeometry, o: PanelOptions, data: PanelData): PanelContent {
+/** What the panel of `level` draws: the layers back to front in each depth slice, the points. */
+export function panelContent(
+  level: number,
+  label: string,
+  g: SpaceGeometry,
+  o: PanelOptions,
+  data: PanelData,
+): PanelContent {
   const layers: PanelLayer[] = [];
-  if (o.context) layers.push({ lines: o.context, style: { color: '#8d96aa', width: 0.75, alpha: 0.32 } });
+  if (o.context)
+    layers.push({ name: 'context', lines: o.context, style: { color: '#8d96aa', width: 0.75, alpha: 0.32 } });
   if (o.exact) {
-    layers.push({ lines: [{ coords: g.exact, closed: true }], style: { color: '#e0892f', width: 1.3, alpha: 0.85 } });
+    layers.push({
+      name: 'exact',
+      lines: [{ coords: g.exact, closed: true }],
+      style: { color: '#e0892f', width: 1.3, alpha: 0.85 },
+    });
   }
   const control = { coords: g.control, closed: true };
-  if (level === 0) layers.push({ lines: [control], style: { color: '#1d2330', width: 1.7, alpha: 1, halo: true } });
+  if (level === 0)
+    layers.push({ name: 'control', lines: [control], style: { color: '#1d2330', width: 1.7, alpha: 1, halo: true } });
   else {
-    layers.push({ lines: [control], style: { color: '#7b8090', width: 1, alpha: 0.9, dash: [5, 4] } });
+    layers.push({ name: 'control', lines: [control], style: { color: '#7b8090', width: 1, alpha: 0.9, dash: [5, 4] } });
     const refined = data(level);
     if (refined) {
       const style = { color: '#2a5bd7', width: 1.9, alpha: 1, halo: true };
-      layers.push({ lines: [{ coords: refined.coords, closed: true }], style });
+      layers.push({ name: 'refined', lines: [{ coords: refined.coords, closed: true }], style });
     }
   }
   return { layers, points: { coords: g.control, color: '#1d2330', radius: 3.2 }, label, background: BACKGROUND };
@@ -152,6 +171,8 @@ export function drawPanels(
     if (!ctx) return;
     ctx.setTransform(ratio, 0, 0, ratio, 0, 0);
     const content = panelContent(p.level, panelLabel(i, p, g, data), g, o, data);
-    drawPanel(ctx, content, projector(p.canvas), width, height);
+    ctx.save();
+    drawPanel(canvasSurface(ctx), content, projector(p.canvas), width, height);
+    ctx.restore();
   });
 }
