@@ -8,3 +8,10 @@ export { PRESET_SCHEMES } from './state';
  * first time the 3D view is shown, and a link to another view never parses it.
  */
 export const loadSpaceApp = () => import('./space-app');
+
+export type { PanelFrame, SpacePicture } from './space-picture';
+/**
+ * The panels as one picture for the SVG and PNG exports (space-picture.ts and the drawing it
+ * shares with the screen), loaded the first time the 3D view is exported.
+ */
+export const loadSpacePicture = () => import('./space-picture');

@@ -2,6 +2,7 @@
 // (levels / levels3d, controlPoints / controlPoints3d): the one mapping between them.
 
 import type { SpaceSlice } from '../state/space';
+import { type AppState, drawnMask } from '../state/state';
 import type { SpaceViewState } from './state';
 
 /** The app's 3D slice of a view state (the scheme is the app's own). */
@@ -42,4 +43,9 @@ export function viewStateOf(s: SpaceSlice, points: number, arity: number): Space
     exact: s.exact,
     controlPoints: s.controlPoints3d,
   };
+}
+
+/** The app's state as the 3D view sees it: its 3D slice, the scheme, the drawn mask (if any). */
+export function toSpaceState(s: AppState): SpaceViewState {
+  return { ...viewStateOf(s, s.points, s.arity), mask: drawnMask(s) };
 }

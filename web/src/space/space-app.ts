@@ -10,20 +10,17 @@ import { drawingKey, schemeError } from '../core/schemes';
 import type { Actions } from '../state/actions';
 import { budgetProblem, levelWithinBudget, maskOverflowProblem } from '../state/budget';
 import { historyOutlook } from '../state/doc-parts';
-import { type AppState, drawnMask, POINT_BUDGET } from '../state/state';
+import { type AppState, POINT_BUDGET } from '../state/state';
 import type { Store } from '../state/store';
 import type { MountedView } from '../state/view';
 import { h } from '../ui/dom';
 import { formatCount } from '../ui/format';
 import { undoButtons } from '../ui/undo-buttons';
-import { sliceOf, viewStateOf } from './slice';
+import { sliceOf, toSpaceState } from './slice';
 import { mountSpaceView, type SpaceViewHandle } from './space-view';
 import type { SpaceViewState } from './state';
 
-/** The app's state as the 3D view sees it. */
-export function toSpaceState(s: AppState): SpaceViewState {
-  return { ...viewStateOf(s, s.points, s.arity), mask: drawnMask(s) };
-}
+export { toSpaceState };
 
 /** Whether two views refine with the same mask (or both with the scheme). */
 function sameMask(a: SpaceViewState, b: SpaceViewState): boolean {
