@@ -1,11 +1,12 @@
 // The "Export" section of the side panel: one button per format, each saving a file named after the
-// scheme. The buttons shown follow the view (SVG and PNG of the 2D picture, OBJ of the 3D curve, the
-// points of either, the mask tables everywhere).
+// scheme. The buttons shown follow the view (SVG and PNG of the 2D picture or of the 3D panels, OBJ
+// of the 3D curve, the points of either, the mask tables everywhere).
 
 import './export.css';
 import { familyMask, trimmedUserMask } from '../core/family-mask';
 import { drawingSchemeOf, drawnOldPoints, schemeOf } from '../core/schemes';
 import { familyLayout, layoutCsv, layoutLatex, shownPlot } from '../scaling';
+import { loadSpacePicture, type PanelFrame } from '../space';
 import { type AppState, drawnMask, type MaskAtValue, type ViewName } from '../state/state';
 import { h, NoticeSlot, setProp } from '../ui/dom';
 import { formatCount } from '../ui/format';
@@ -18,6 +19,7 @@ import { PNG_SCALE, renderPng } from './png';
 import { pointsCsv, pointsJson } from './points';
 import { svgToPng } from './raster';
 import { finestCount } from './scene2d';
+import { buildSvg3d, renderPng3d } from './scene3d';
 import { described, maskName, maskTableFile } from './subject';
 import { buildSvg, SVG_WARN_POINTS } from './svg';
 
@@ -27,10 +29,15 @@ const BUTTONS: readonly { format: Format; label: string; title: string; views: r
   {
     format: 'svg',
     label: 'SVG',
-    title: 'The picture as a standalone SVG (every point, no decimation)',
-    views: ['2d', 'scaling'],
+    title: 'The picture (in 3D: the panels as shown; scaling: the plot shown) as a standalone SVG, every point',
+    views: ['2d', '3d', 'scaling'],
   },
-  { format: 'png', label: 'PNG 2×', title: 'The picture as a PNG at twice the screen size', views: ['2d', 'scaling'] },
+  {
+    format: 'png',
+    label: 'PNG 2×',
+    title: 'The picture (in 3D: the panels as shown; scaling: the plot shown) as a PNG at twice the screen size',
+    views: ['2d', '3d', 'scaling'],
+  },
   {
     format: 'csv',
     label: 'Points CSV',
@@ -62,6 +69,44 @@ const BUTTONS: readonly { format: Format; label: string; title: string; views: r
 function stageSize(): { width: number; height: number } {
   const r = document.querySelector('#view-2d .stage')?.getBoundingClientRect();
   return r && r.width > 0 && r.height > 0 ? { width: r.width, height: r.height } : { width: 900, height: 600 };
+}
+
+/**
+ * Where the 3D view's panels are on screen: each canvas's place (from the first's corner) and CSS
+ * size, by level; null when the view shows none (the export then lays them out itself).
+ */
+function panelFrames(): PanelFrame[] | null {
+  const canvases = [...document.querySelectorAll<HTMLCanvasElement>('#view-3d canvas[data-level]')];
+  const rects = canvases.map((c) => c.getBoundingClientRect());
+  if (canvases.length === 0 || rects.some((r) => r.width === 0)) return null;
+  const left = Math.min(...rects.map((r) => r.left));
+  const top = Math.min(...rects.map((r) => r.top));
+  return canvases.map((c, i) => ({
+    level: Number(c.dataset.level),
+    x: Math.round(rects[i].left - left),
+    y: Math.round(rects[i].top - top),
+    // The size the panel's projector fits the curve to (space/panels.ts PanelSizes).
+    width: c.clientWidth || 320,
+    height: c.clientHeight || c.clientWidth || 320,
+  }));
+}
+
+/** The 3D view's panels as shown, as an SVG or a PNG at 2x; returns a note to show, or null. */
+async function savePanels(format: 'svg' | 'png', s: AppState): Promise<string | null> {
+  const space = await loadSpacePicture();
+  const picture = space.spacePictureOf(s, panelFrames());
+  const about = described(s, picture.schemeName, exactMask);
+  const name = about.file(picture.levels, format);
+  if (format === 'png') downloadBlob(await renderPng3d(picture, space.drawSpacePicture), name);
+  else downloadText(buildSvg3d(picture, space.drawSpacePicture), name, 'image/svg+xml');
+  const notes: string[] = [];
+  if (picture.schemeError !== null) notes.push(`Only the control polygon: ${picture.schemeError}`);
+  if (format === 'svg' && picture.points > SVG_WARN_POINTS) {
+    notes.push(
+      `The SVG holds all ${formatCount(picture.points)} points: it is large and may open slowly. The PNG is lighter.`,
+    );
+  }
+  return notes.length > 0 ? notes.join(' ') : null;
 }
 
 /** The drawn mask as the exports refine with it (the core's cache owns the object). */
@@ -153,6 +198,7 @@ export class ExportPanel {
       return null;
     }
     if (s.view === 'scaling') return savePlot(format, s);
+    if (s.view === '3d' && (format === 'svg' || format === 'png')) return savePanels(format, s);
     if (s.view === '3d') {
       const curve = curve3dFromState(s, schemeOf, maskScheme);
       const about = described(s, curve.schemeName, exactMask);

@@ -15,9 +15,14 @@ export function schemeSlug(points: number, arity: number): string {
   return `${arityName(arity)}-${points}pt`;
 }
 
-/** "ternary-3pt-L4.svg": the scheme, the level, the extension. */
-export function exportFileName(points: number, arity: number, level: number, ext: string): string {
-  return `${schemeSlug(points, arity)}-L${level}.${ext}`;
+/** A file's level, or levels: "4"; "1-2-4" for the 3D view's panels in one picture. */
+export type Levels = number | readonly number[];
+
+const levelSlug = (level: Levels): string => (typeof level === 'number' ? `${level}` : level.join('-'));
+
+/** "ternary-3pt-L4.svg": the scheme, the level (or "L1-2-4", the levels), the extension. */
+export function exportFileName(points: number, arity: number, level: Levels, ext: string): string {
+  return `${schemeSlug(points, arity)}-L${levelSlug(level)}.${ext}`;
 }
 
 /** "ternary-3pt-mask.tex": the mask tables do not depend on a level. */
@@ -49,8 +54,8 @@ export function maskSlug(m: MaskAtValue): string {
 }
 
 /** "mask-a2-L3.svg": a drawn mask's picture or points at a level. */
-export function maskExportFileName(m: MaskAtValue, level: number, ext: string): string {
-  return `${maskSlug(m)}-L${level}.${ext}`;
+export function maskExportFileName(m: MaskAtValue, level: Levels, ext: string): string {
+  return `${maskSlug(m)}-L${levelSlug(level)}.${ext}`;
 }
 
 /** "mask-a2-table.csv": a drawn mask's table (by phase, as Tables I and II). */

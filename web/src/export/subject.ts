@@ -5,7 +5,7 @@
 import { layoutCsv, layoutLatex, maskLayout, userMaskCaption } from '../scaling';
 import { maskName } from '../state/mask-name';
 import { type AppState, drawnMask, type MaskAtValue, maskParameter } from '../state/state';
-import { exportFileName, maskExportFileName, maskTableFileName } from './names';
+import { exportFileName, type Levels, maskExportFileName, maskTableFileName } from './names';
 import type { MaskFields, PointsMeta } from './points';
 
 /** A typed mask as the core refines it: trimmed, its parameter substituted (exact texts). */
@@ -69,7 +69,8 @@ export function maskNotes(m: MaskAtValue, drawn: DrawnMask): string[] {
 
 /** What the files of a picture or its points are named after and say: the drawn mask, or the family. */
 export interface Described {
-  file(level: number, ext: string): string;
+  /** A level's file, or the levels' ("ternary-3pt-L1-2-4.svg", the 3D view's panels). */
+  file(level: Levels, ext: string): string;
   meta(level: number, closed: boolean): PointsMeta;
 }
 
