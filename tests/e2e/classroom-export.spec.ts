@@ -113,7 +113,9 @@ test('the 3D curve as an OBJ polyline: Fig. 5 at level 4, closed', async ({ page
   const errors = watchErrors(page);
   await page.goto('./?view=3d&curve=viviani&n=8&pts=3&a=3&L=1,2,4');
   await expect(page.getByTestId('refined-curve')).toHaveAttribute('data-point-count', '648');
-  await expect(page.getByTestId('export-svg')).toBeHidden();
+  // The 3D view has its picture exports too (the panels as shown: see the tests below).
+  await expect(page.getByTestId('export-svg')).toBeVisible();
+  await expect(page.getByTestId('export-png')).toBeVisible();
   const obj = await download(page, 'export-obj');
   expect(obj.file.suggestedFilename()).toBe('ternary-3pt-L4.obj');
   const lines = obj.text.trim().split('\n');
@@ -158,5 +160,101 @@ test("a drawn mask (src=mask): every export names and holds Chaikin's mask, not 
   const obj = await download(page, 'export-obj');
   expect(obj.file.suggestedFilename()).toBe('mask-a2-L2.obj');
   expect(obj.text.split('\n')[0]).toBe('# asub: viviani curve, 8 control points, your mask (a = 2), level 2');
+  expect(errors).toEqual([]);
+});
+
+const FIG5 = './?view=3d&curve=viviani&n=8&pts=3&a=3&L=1,2,4';
+
+/** The panels of an SVG: each <g class="panel">'s level, count and the edges its refined curve draws. */
+function svgPanels(page: import('@playwright/test').Page, src: string) {
+  return page.evaluate((text) => {
+    const doc = new DOMParser().parseFromString(text, 'image/svg+xml');
+    const edges = (g: Element): number =>
+      [...g.querySelectorAll('path.refined')]
+        .flatMap((p) => (p.getAttribute('d') ?? '').split('M').filter((x) => x.length > 0))
+        .reduce((n, sub) => n + (sub.match(/-?[\d.]+(e-?\d+)?/g) ?? []).length / 2 - 1, 0);
+    return {
+      error: doc.querySelector('parsererror')?.textContent ?? null,
+      root: doc.documentElement.nodeName,
+      title: doc.querySelector('title')?.textContent,
+      desc: doc.querySelector('desc')?.textContent,
+      panels: [...doc.querySelectorAll('g.panel')].map((g) => ({
+        level: Number(g.getAttribute('data-level')),
+        count: Number(g.getAttribute('data-point-count')),
+        edges: edges(g),
+        label: g.querySelector(':scope > text.label')?.textContent,
+      })),
+      finite: !/NaN|Infinity/.test(text),
+    };
+  }, src);
+}
+
+test('3D view: the SVG holds the panels as shown, every point of each level', async ({ page }) => {
+  const errors = watchErrors(page);
+  await page.goto(FIG5);
+  await expect(page.getByTestId('refined-curve')).toHaveAttribute('data-point-count', '648');
+  const { file, text } = await download(page, 'export-svg');
+  expect(file.suggestedFilename()).toBe('ternary-3pt-L1-2-4.svg');
+  const svg = await svgPanels(page, text);
+  expect(svg.error).toBeNull();
+  expect(svg.root).toBe('svg');
+  expect(svg.finite).toBe(true);
+  // The control polygon's panel, then one per level, as on screen.
+  expect(svg.panels.map((p) => [p.level, p.count, p.edges])).toEqual([
+    [0, 8, 0],
+    [1, 24, 24],
+    [2, 72, 72],
+    [4, 648, 648],
+  ]);
+  expect(svg.panels[3].label).toBe('(d) level 4, 648 points');
+  expect(svg.title).toBe("Viviani's curve, 8 control points: the ternary 3-point scheme, levels 1, 2, 4");
+  const host = page.getByTestId('space-view');
+  const camera = `yaw ${await host.getAttribute('data-yaw')}°, pitch ${await host.getAttribute('data-pitch')}°`;
+  expect(svg.desc).toContain(`Camera: ${camera}, zoom 1, orthographic projection.`);
+  await expect(page.getByTestId('export-panel')).not.toContainText('Nothing exported');
+  expect(errors).toEqual([]);
+});
+
+test('3D view: the PNG is twice the panels on screen', async ({ page }) => {
+  const errors = watchErrors(page);
+  await page.goto(FIG5);
+  await expect(page.getByTestId('refined-curve')).toHaveAttribute('data-point-count', '648');
+  const box = await page.evaluate(() => {
+    const rects = [...document.querySelectorAll('#view-3d canvas[data-level]')].map((c) => c.getBoundingClientRect());
+    const [left, top] = [Math.min(...rects.map((r) => r.left)), Math.min(...rects.map((r) => r.top))];
+    return {
+      count: rects.length,
+      width: Math.max(...rects.map((r) => r.right)) - left,
+      height: Math.max(...rects.map((r) => r.bottom)) - top,
+    };
+  });
+  expect(box.count).toBe(4);
+  const { file, bytes } = await download(page, 'export-png');
+  expect(file.suggestedFilename()).toBe('ternary-3pt-L1-2-4.png');
+  expect(bytes.subarray(0, 8)).toEqual(Buffer.from([0x89, 0x50, 0x4e, 0x47, 0x0d, 0x0a, 0x1a, 0x0a]));
+  // The header's width and height (bytes 16-23): twice the CSS size, to the rounding of a pixel.
+  expect(Math.abs(bytes.readUInt32BE(16) - 2 * box.width)).toBeLessThanOrEqual(2);
+  expect(Math.abs(bytes.readUInt32BE(20) - 2 * box.height)).toBeLessThanOrEqual(2);
+  expect(errors).toEqual([]);
+});
+
+test('3D view: an export as soon as it shows, a large level refined in the worker (maybe still), has all its points', async ({ page }) => {
+  const errors = watchErrors(page);
+  // 16 * 3^7 = 34,992 points: more than the page refines, the worker makes the panel (and sends it reduced
+  // to the screen); the export refines it in full, whether or not the worker is done.
+  await page.goto('./?view=3d&curve=viviani&n=16&pts=3&a=3&L=1,7&proj=persp');
+  await expect(page.getByTestId('export-svg')).toBeVisible();
+  const { text } = await download(page, 'export-svg');
+  const svg = await svgPanels(page, text);
+  expect(svg.error).toBeNull();
+  expect(svg.finite).toBe(true);
+  expect(svg.panels.map((p) => [p.level, p.count, p.edges])).toEqual([
+    [0, 16, 0],
+    [1, 48, 48],
+    [7, 34992, 34992],
+  ]);
+  const png = await download(page, 'export-png');
+  expect(png.bytes.subarray(1, 4).toString('latin1')).toBe('PNG');
+  await expect(page.getByTestId('export-panel')).not.toContainText('Nothing exported');
   expect(errors).toEqual([]);
 });
