@@ -238,7 +238,7 @@ test('3D view: the PNG is twice the panels on screen', async ({ page }) => {
   expect(errors).toEqual([]);
 });
 
-test('3D view: an export as soon as it shows, a large level refined in the worker (maybe still), has all its points', async ({ page }) => {
+test('3D view: an export as soon as it shows has all the points of a level the worker refines', async ({ page }) => {
   const errors = watchErrors(page);
   // 16 * 3^7 = 34,992 points: more than the page refines, the worker makes the panel (and sends it reduced
   // to the screen); the export refines it in full, whether or not the worker is done.
