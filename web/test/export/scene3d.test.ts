@@ -93,6 +93,8 @@ describe('the 3D panels as an SVG', () => {
     expect(ps.map((p) => p.count)).toEqual([8, 24, 72, 648]);
     expect(ps.map((p) => edges(p.body, 'refined'))).toEqual([0, 24, 72, 648]);
     expect(ps[3].body).toContain('transform="translate(328 328)"');
+    // What the SVG_WARN_POINTS warning counts: the levels' points.
+    expect(picture.points).toBe(24 + 72 + 648);
     const frames: PanelFrame[] = [0, 1, 2, 4].map((level, i) => ({ level, x: i * 210, y: 0, width: 200, height: 150 }));
     const row = spacePicture(fig5([1, 2, 4]), frames, wasmFactory);
     expect([row.width, row.height]).toEqual([830, 150]);
@@ -129,6 +131,25 @@ describe('the 3D panels as an SVG', () => {
     expect(drawn).toBeLessThan(8);
     // Its point is left out too: 7 circles of the 8 (two half arcs each).
     expect((ps[0].body.match(/<path class="points"[^>]* d="([^"]*)"/g) ?? []).join('').match(/A/g)).toHaveLength(14);
+  });
+});
+
+describe('the 3D panels when the scheme refines nothing', () => {
+  it('are the control polygon in every panel, and say why', () => {
+    const refusing: SchemeFactory = () => {
+      throw new Error('No such scheme: N = 2 is even');
+    };
+    const picture = spacePicture(fig5([1, 2]), null, refusing);
+    const svg = buildSvg3d(picture, drawSpacePicture);
+    expect(picture.schemeError).toBe('No such scheme: N = 2 is even');
+    expect(panels(svg).map((p) => [p.level, p.count])).toEqual([
+      [0, 8],
+      [1, 0],
+      [2, 0],
+    ]);
+    expect(svg).toContain('>(c) level 2: not refined</text>');
+    expect(svg).toContain('Nothing refined: No such scheme: N = 2 is even.</desc>');
+    expect(svg).not.toMatch(/NaN|Infinity/);
   });
 });
 
