@@ -160,6 +160,10 @@ test("a drawn mask (src=mask): every export names and holds Chaikin's mask, not 
   const obj = await download(page, 'export-obj');
   expect(obj.file.suggestedFilename()).toBe('mask-a2-L2.obj');
   expect(obj.text.split('\n')[0]).toBe('# asub: viviani curve, 8 control points, your mask (a = 2), level 2');
+  const panels = await download(page, 'export-svg');
+  expect(panels.file.suggestedFilename()).toBe('mask-a2-L1-2.svg');
+  expect(panels.text).toContain("<title>Viviani's curve, 8 control points: your mask (a = 2), levels 1, 2</title>");
+  expect(panels.text).toContain('data-level="2" data-point-count="32"');
   expect(errors).toEqual([]);
 });
 
