@@ -262,3 +262,23 @@ test('3D view: an export as soon as it shows has all the points of a level the w
   await expect(page.getByTestId('export-panel')).not.toContainText('Nothing exported');
   expect(errors).toEqual([]);
 });
+
+test('an SVG of more than 2,000,000 points is refused with the way out; the PNG of it is made', async ({ page }) => {
+  const errors = watchErrors(page);
+  // 256 * 5^6 = 4,000,000 points: within the point budget, too many for an SVG (108 MB, seconds of a frozen tab).
+  await page.goto('./?view=3d&curve=viviani&n=256&pts=3&a=5&L=6');
+  await expect(page.getByTestId('refined-curve')).toHaveAttribute('data-point-count', '4000000', { timeout: 20_000 });
+  let downloads = 0;
+  page.on('download', () => downloads++);
+  await page.getByTestId('export-svg').click();
+  const panel = page.getByTestId('export-panel');
+  await expect(panel).toContainText(
+    'Nothing exported: the SVG would hold 4,000,000 points, more than the 2,000,000 an SVG export takes',
+  );
+  await expect(panel).toContainText('the PNG draws the same picture, Points CSV has every point');
+  const png = await download(page, 'export-png');
+  expect(png.bytes.subarray(1, 4).toString('latin1')).toBe('PNG');
+  expect(downloads).toBe(1); // the PNG's alone
+  await expect(panel).not.toContainText('Nothing exported');
+  expect(errors).toEqual([]);
+});

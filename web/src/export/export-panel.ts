@@ -21,7 +21,7 @@ import { svgToPng } from './raster';
 import { finestCount } from './scene2d';
 import { buildSvg3d, renderPng3d } from './scene3d';
 import { described, maskName, maskTableFile } from './subject';
-import { buildSvg, SVG_WARN_POINTS } from './svg';
+import { buildSvg, SVG_WARN_POINTS, svgRefusal } from './svg';
 
 type Format = 'svg' | 'png' | 'csv' | 'json' | 'obj' | 'mask-tex' | 'mask-csv';
 
@@ -97,6 +97,8 @@ async function savePanels(format: 'svg' | 'png', s: AppState): Promise<string | 
   const picture = space.spacePictureOf(s, panelFrames());
   const about = described(s, picture.schemeName, exactMask);
   const name = about.file(picture.levels, format);
+  const refused = format === 'svg' ? svgRefusal(picture.points) : null;
+  if (refused) throw new Error(refused);
   if (format === 'png') downloadBlob(await renderPng3d(picture, space.drawSpacePicture), name);
   else downloadText(buildSvg3d(picture, space.drawSpacePicture), name, 'image/svg+xml');
   const notes: string[] = [];
@@ -218,6 +220,8 @@ export class ExportPanel {
     const name = about.file(s.levels, format);
     const count = finestCount(scene);
     if (format === 'svg') {
+      const refused = svgRefusal(count);
+      if (refused) throw new Error(refused);
       downloadText(buildSvg(scene), name, 'image/svg+xml');
       return count > SVG_WARN_POINTS
         ? `The SVG holds all ${formatCount(count)} points: it is large and may open slowly. The PNG is lighter.`

@@ -4,12 +4,30 @@
 
 import { drawPicture } from '../draw/picture';
 import { svgStringSurface, xmlEscape } from '../draw/svg-surface';
+import { formatCount } from '../ui/format';
 import { canvasScene, finestCount, type Scene2d } from './scene2d';
 
 export { xmlEscape };
 
 /** Above this many refined points the SVG gets large (tens of MB); the caller may warn. */
 export const SVG_WARN_POINTS = 200_000;
+
+/**
+ * Above this many refined points an SVG export is refused: its text is written in one task, and a 3D
+ * picture of 4,000,000 points made a 108 MB file and held the tab for 2.9 s in Chromium here (560,000
+ * points: 15 MB, 0.5 s). The PNG draws the same picture at screen resolution.
+ */
+export const SVG_MAX_POINTS = 2_000_000;
+
+/** Why an SVG of `count` refined points is not made, or null when it is. */
+export function svgRefusal(count: number): string | null {
+  if (count <= SVG_MAX_POINTS) return null;
+  return (
+    `the SVG would hold ${formatCount(count)} points, more than the ${formatCount(SVG_MAX_POINTS)} an SVG ` +
+    'export takes (a file of over 50 MB, written while the page waits): the PNG draws the same picture, Points ' +
+    'CSV has every point, or show fewer levels'
+  );
+}
 
 export function buildSvg(scene: Scene2d): string {
   const { width: w, height: h, levels } = scene;

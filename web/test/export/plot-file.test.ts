@@ -3,6 +3,7 @@
 import { describe, expect, it } from 'vitest';
 import { plotFileStem } from '../../src/export/names';
 import { plotSvgFile, svgFileSize } from '../../src/export/plot-file';
+import { SVG_MAX_POINTS, svgRefusal } from '../../src/export/svg';
 
 // What XMLSerializer gives for a plot made in the page (namespace on the root, a <style> inside).
 const markup =
@@ -51,5 +52,14 @@ describe('plot file names', () => {
   it('name a drawn mask by its arity and parameter, not the family', () => {
     const m = { arity: 2, first: null, coefficients: ['-w', '0', '1/2+w', '1', '1/2+w', '0', '-w'], value: '1/16' };
     expect(plotFileStem(phi([2]), 3, 0, m)).toBe('mask-a2-w1_16-phi');
+  });
+});
+
+describe('the largest SVG export', () => {
+  it('is refused above SVG_MAX_POINTS, saying what to do instead', () => {
+    expect(svgRefusal(SVG_MAX_POINTS)).toBeNull();
+    const why = svgRefusal(SVG_MAX_POINTS + 1);
+    expect(why).toContain('the SVG would hold 2,000,001 points, more than the 2,000,000 an SVG export takes');
+    expect(why).toContain('the PNG draws the same picture');
   });
 });
