@@ -137,7 +137,8 @@ class SpaceView implements SpaceViewHandle {
   private commitCamera(next: SpaceViewState): void {
     this.state = withCamera(next, tidyCamera(cameraOf(next)));
     this.updateCameraAttributes();
-    this.controls.updateCamera(next);
+    // The kept camera, not `next`: a drag back to a preset matches it only once rounded (0.4 - 1.2 + 0.8 ≠ 0).
+    this.controls.updateCamera(this.state);
     this.scheduleDraw();
     this.onChange(this.state);
   }
