@@ -191,6 +191,8 @@ class ScalingView implements MountedView {
     this.derivSel.value = String(s.deriv);
     this.levelIn.value = String(s.levels);
     const run = ++this.plotRun;
+    // Until the new plot replaces it, the one shown is another state's: not to be exported as this one's.
+    this.plotHost.setAttribute('aria-busy', 'true');
     void this.drawPlot(s, run);
   }
 
@@ -281,6 +283,7 @@ class ScalingView implements MountedView {
         : `Scaling function of ${name}`;
     svg.setAttribute('aria-label', drawn ? label : family);
     this.plotHost.replaceChildren(svg);
+    this.plotHost.removeAttribute('aria-busy');
   }
 
   // ---- Tables I/II ------------------------------------------------------------------------------

@@ -17,12 +17,16 @@ export interface ShownPlot {
   readonly arities: readonly number[];
 }
 
-/** The plot of the shown tab, or null when the tab has none (Tables I/II) or it is not drawn yet. */
+/**
+ * The plot of the shown tab, or null when the tab has none (Tables I/II) or it is not drawn yet: while
+ * its host is busy the plot shown is the previous state's, and a file named after this state would
+ * hold it (a φ plot in "-d2.svg").
+ */
 export function shownPlot(s: AppState, root: ParentNode = document): ShownPlot | null {
   if (s.view !== 'scaling' || s.tab === 'mask') return null;
   const testid = s.tab === 'plot' ? 'scaling-plot' : 'smoothness-plot';
   const svg = root.querySelector<SVGSVGElement>(`#view-scaling svg[data-testid="${testid}"]`);
-  if (!svg) return null;
+  if (!svg || svg.closest('[aria-busy="true"]')) return null;
   const title = svg.getAttribute('aria-label') ?? '';
   if (s.tab === 'smooth') {
     const desc = 'Made with asub. The Hölder exponents (bounds) and L² Sobolev exponents of the N-point a-ary schemes.';
