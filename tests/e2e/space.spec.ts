@@ -114,6 +114,17 @@ test.describe('3D view: space curves', () => {
     if (IN_APP) await expect.poll(() => param(page, 'yaw')).toBeNull();
   });
 
+  test("a trackpad's small wheel steps add up, though the link keeps four digits of zoom", async ({ page }) => {
+    await open(page, 'curve=viviani&zoom=15');
+    await expect(page.getByTestId('refined-curve')).toHaveAttribute('data-point-count', '648');
+    await page.getByTestId('refined-curve').scrollIntoViewIfNeeded();
+    const box = (await page.getByTestId('refined-curve').boundingBox())!;
+    await page.mouse.move(box.x + box.width / 2, box.y + box.height / 2);
+    // Each step alone moves 15 by 0.0022, under the last digit kept: taken from the kept zoom, 15 stayed.
+    for (let i = 0; i < 40; i++) await page.mouse.wheel(0, 0.1);
+    await expect.poll(() => param(page, 'zoom')).toBe((15 * Math.exp(-40 * 0.1 * 0.0015)).toPrecision(4));
+  });
+
   test('the error table falls with the level', async ({ page }) => {
     for (const curve of ['viviani', 'baseball']) {
       await open(page, `curve=${curve}`);

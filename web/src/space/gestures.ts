@@ -155,12 +155,18 @@ export function attachGestures(canvas: HTMLCanvasElement, host: GestureHost): vo
   };
   canvas.addEventListener('pointerup', end);
   canvas.addEventListener('pointercancel', end);
+  // The wheel's zoom unrounded, and what the view kept of it: the view keeps four digits (tidyCamera),
+  // and a trackpad's small steps taken from the kept zoom each rounded to a whole last digit or to none
+  // (40 steps of deltaY 0.3 from 15 gave 14.6, not 14.73; steps of 0.1 did not move it).
+  let wheel = { exact: Number.NaN, kept: Number.NaN };
   canvas.addEventListener(
     'wheel',
     (e) => {
       e.preventDefault();
       const state = host.state();
-      host.commitCamera({ ...state, zoom: zoomByWheel(state.zoom, e.deltaY) });
+      const zoom = zoomByWheel(state.zoom === wheel.kept ? wheel.exact : state.zoom, e.deltaY);
+      host.commitCamera({ ...state, zoom });
+      wheel = { exact: zoom, kept: host.state().zoom };
     },
     { passive: false },
   );
