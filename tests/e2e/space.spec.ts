@@ -125,6 +125,21 @@ test.describe('3D view: space curves', () => {
     await expect.poll(() => param(page, 'zoom')).toBe((15 * Math.exp(-40 * 0.1 * 0.0015)).toPrecision(4));
   });
 
+  test("a slow drag's sub-pixel moves add up, though the link keeps hundredths of a degree", async ({ page }) => {
+    await open(page, 'curve=viviani&yaw=0&pitch=0');
+    await expect(page.getByTestId('refined-curve')).toHaveAttribute('data-point-count', '648');
+    const canvas = page.getByTestId('space-view').locator('canvas').first();
+    await canvas.scrollIntoViewIfNeeded();
+    const box = (await canvas.boundingBox())!;
+    // A corner, away from the control points: the drag turns the camera, 0.4 degrees a pixel.
+    await page.mouse.move(box.x + 20, box.y + 20);
+    await page.mouse.down();
+    // Each move alone turns it 0.004 degrees, under the hundredth kept: taken from the kept angle, none.
+    for (let i = 1; i <= 100; i++) await page.mouse.move(box.x + 20 + i * 0.01, box.y + 20);
+    await page.mouse.up();
+    await expect.poll(() => param(page, 'yaw')).toBe('-0.4');
+  });
+
   test('the error table falls with the level', async ({ page }) => {
     for (const curve of ['viviani', 'baseball']) {
       await open(page, `curve=${curve}`);

@@ -8,8 +8,18 @@ import { cameraOf, type SpaceViewState, withCamera } from './state';
 /** Pixels within which a press grabs a control point instead of turning the camera. */
 const GRAB_RADIUS = 9;
 
+/**
+ * A drag's angles unrounded and what the view kept of them: the view keeps hundredths of a degree
+ * (tidyCamera), and a slow drag's sub-pixel moves taken from the kept angles each rounded to none
+ * (100 moves of 0.01 px turned the camera by 0 degrees, not 0.4).
+ */
+interface Turned {
+  readonly exact: { readonly yaw: number; readonly pitch: number };
+  readonly kept: { readonly yaw: number; readonly pitch: number };
+}
+
 type Gesture =
-  | { kind: 'orbit'; id: number; x: number; y: number }
+  | { kind: 'orbit'; id: number; x: number; y: number; turned?: Turned }
   | {
       kind: 'point';
       id: number;
@@ -86,8 +96,18 @@ function move(
   if (gesture.kind === 'pinch' && spread !== null) {
     host.commitCamera({ ...state, zoom: clampZoom((gesture.zoom * spread) / gesture.distance) });
   } else if (gesture.kind === 'orbit' && id === gesture.id) {
-    host.commitCamera(withCamera(state, orbit(cameraOf(state), at.x - gesture.x, at.y - gesture.y)));
-    return { ...gesture, x: at.x, y: at.y };
+    const t = gesture.turned;
+    const held = t !== undefined && t.kept.yaw === state.yaw && t.kept.pitch === state.pitch;
+    const from = held ? { ...cameraOf(state), ...t.exact } : cameraOf(state);
+    const { yaw, pitch } = orbit(from, at.x - gesture.x, at.y - gesture.y);
+    host.commitCamera(withCamera(state, { ...from, yaw, pitch }));
+    const kept = host.state();
+    return {
+      ...gesture,
+      x: at.x,
+      y: at.y,
+      turned: { exact: { yaw, pitch }, kept: { yaw: kept.yaw, pitch: kept.pitch } },
+    };
   } else if (gesture.kind === 'point' && id === gesture.id) {
     const delta = gesture.projector.unprojectDelta(at.x - gesture.x0, at.y - gesture.y0, gesture.depth);
     const coords = [...gesture.start];
