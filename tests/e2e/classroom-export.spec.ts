@@ -275,7 +275,7 @@ test('an SVG of more than 2,000,000 points is refused with the way out; the PNG 
   await expect(panel).toContainText(
     'Nothing exported: the SVG would hold 4,000,000 points, more than the 2,000,000 an SVG export takes',
   );
-  await expect(panel).toContainText('the PNG draws the same picture, Points CSV has every point');
+  await expect(panel).toContainText("the PNG draws the same picture, and Points CSV holds the finest level's points");
   const png = await download(page, 'export-png');
   expect(png.bytes.subarray(1, 4).toString('latin1')).toBe('PNG');
   expect(downloads).toBe(1); // the PNG's alone

@@ -9,7 +9,6 @@ import { familyLayout, layoutCsv, layoutLatex, shownPlot } from '../scaling';
 import { loadSpacePicture, type PanelFrame } from '../space';
 import { type AppState, drawnMask, type MaskAtValue, type ViewName } from '../state/state';
 import { h, NoticeSlot, setProp } from '../ui/dom';
-import { formatCount } from '../ui/format';
 import { downloadBlob, downloadText } from './download';
 import { curve3dFromState, type MaskSource, points2d, scene2dFromState } from './from-state';
 import { maskFileName, plotFileStem } from './names';
@@ -21,7 +20,7 @@ import { svgToPng } from './raster';
 import { finestCount } from './scene2d';
 import { buildSvg3d, renderPng3d } from './scene3d';
 import { described, maskName, maskTableFile } from './subject';
-import { buildSvg, SVG_WARN_POINTS, svgRefusal } from './svg';
+import { buildSvg, svgRefusal, svgSizeNote } from './svg';
 
 type Format = 'svg' | 'png' | 'csv' | 'json' | 'obj' | 'mask-tex' | 'mask-csv';
 
@@ -103,11 +102,8 @@ async function savePanels(format: 'svg' | 'png', s: AppState): Promise<string | 
   else downloadText(buildSvg3d(picture, space.drawSpacePicture), name, 'image/svg+xml');
   const notes: string[] = [];
   if (picture.schemeError !== null) notes.push(`Only the control polygon: ${picture.schemeError}`);
-  if (format === 'svg' && picture.points > SVG_WARN_POINTS) {
-    notes.push(
-      `The SVG holds all ${formatCount(picture.points)} points: it is large and may open slowly. The PNG is lighter.`,
-    );
-  }
+  const large = format === 'svg' ? svgSizeNote(picture.points) : null;
+  if (large) notes.push(large);
   return notes.length > 0 ? notes.join(' ') : null;
 }
 
@@ -140,14 +136,15 @@ function saveTables(format: 'mask-tex' | 'mask-csv', s: AppState): void {
   downloadText(text, maskFileName(s.points, s.arity, ext), type);
 }
 
-/** The scaling view's plot as shown, as an SVG or a PNG (the other formats are not offered there). */
+/** The scaling view's plot as shown, as an SVG or a PNG (the only picture formats it offers). */
 async function savePlot(format: Format, s: AppState): Promise<null> {
+  if (format !== 'svg' && format !== 'png') throw new Error(`the scaling view has no ${format} export`);
   const plot = shownPlot(s);
   if (!plot) throw new Error('the plot is not drawn yet; try again when it is');
   const file = plotSvgFile({ markup: new XMLSerializer().serializeToString(plot.svg), ...plot });
   const stem = plotFileStem(plot, s.points, s.deriv, drawnMask(s));
   if (format === 'svg') downloadText(file, `${stem}.svg`, 'image/svg+xml');
-  else if (format === 'png') downloadBlob(await svgToPng(file, PNG_SCALE), `${stem}.png`);
+  else downloadBlob(await svgToPng(file, PNG_SCALE), `${stem}.png`);
   return null;
 }
 
@@ -223,9 +220,7 @@ export class ExportPanel {
       const refused = svgRefusal(count);
       if (refused) throw new Error(refused);
       downloadText(buildSvg(scene), name, 'image/svg+xml');
-      return count > SVG_WARN_POINTS
-        ? `The SVG holds all ${formatCount(count)} points: it is large and may open slowly. The PNG is lighter.`
-        : null;
+      return svgSizeNote(count);
     }
     if (format === 'png') downloadBlob(await renderPng(scene), name);
     else if (format === 'csv') downloadText(pointsCsv(points2d(scene)), name, 'text/csv');

@@ -1,8 +1,8 @@
 // A plot the page shows (an SVG carrying its own <style>, see ui/svg.ts svgStyle) as a standalone SVG
 // file, and that file as a PNG: the same markup on screen, in the SVG and in the PNG.
 
-import { xmlEscape } from '../draw/svg-surface';
 import { SVG_NS } from '../ui/svg';
+import { svgFile } from './picture-file';
 
 /** What a plot's file holds: the plot's markup (an XMLSerializer's, `<svg ...>...</svg>`) and its words. */
 export interface PlotMarkup {
@@ -16,18 +16,11 @@ export interface PlotMarkup {
  * `<desc>` first inside it (where a viewer shows them), then the plot as drawn.
  */
 export function plotSvgFile({ markup, title, desc }: PlotMarkup): string {
-  const open = /^<svg\b[^>]*>/.exec(markup.trim());
-  if (!open) throw new Error('the plot is not an SVG picture');
+  const text = markup.trim();
+  const open = /^<svg\b[^>]*>/.exec(text);
+  if (!open || !text.endsWith('</svg>')) throw new Error('the plot is not an SVG picture');
   const root = open[0].includes('xmlns=') ? open[0] : open[0].replace('<svg', `<svg xmlns="${SVG_NS}"`);
-  const body = markup.trim().slice(open[0].length);
-  return [
-    '<?xml version="1.0" encoding="UTF-8"?>',
-    root,
-    `<title>${xmlEscape(title)}</title>`,
-    `<desc>${xmlEscape(desc)}</desc>`,
-    body,
-    '',
-  ].join('\n');
+  return svgFile(root, title, desc, text.slice(open[0].length, -'</svg>'.length));
 }
 
 /** The size an SVG file says it is (its root's width and height, in CSS pixels), or null. */

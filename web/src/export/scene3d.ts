@@ -4,8 +4,9 @@
 
 import { canvasSurface } from '../draw/canvas-surface';
 import type { Surface } from '../draw/surface';
-import { svgStringSurface, xmlEscape } from '../draw/svg-surface';
+import { svgStringSurface } from '../draw/svg-surface';
 import type { SpacePicture } from '../space';
+import { canvasPng, pictureRoot, svgFile } from './picture-file';
 import { PNG_SCALE } from './png';
 
 /** How a picture is drawn: space-picture.ts's drawSpacePicture (loaded with the 3D view's code). */
@@ -37,30 +38,12 @@ export function pictureDesc(p: SpacePicture): string {
 }
 
 export function buildSvg3d(picture: SpacePicture, draw: DrawPicture): string {
-  const { width: w, height: h } = picture;
   const surface = svgStringSurface();
   draw(surface, picture);
-  return [
-    '<?xml version="1.0" encoding="UTF-8"?>',
-    `<svg xmlns="http://www.w3.org/2000/svg" width="${w}" height="${h}" viewBox="0 0 ${w} ${h}" ` +
-      'stroke-linejoin="round" stroke-linecap="round">',
-    `<title>${xmlEscape(pictureTitle(picture))}</title>`,
-    `<desc>${xmlEscape(pictureDesc(picture))}</desc>`,
-    surface.markup(),
-    '</svg>',
-    '',
-  ].join('\n');
+  const root = pictureRoot(picture.width, picture.height);
+  return svgFile(root, pictureTitle(picture), pictureDesc(picture), surface.markup());
 }
 
 export function renderPng3d(picture: SpacePicture, draw: DrawPicture, scale = PNG_SCALE): Promise<Blob> {
-  const canvas = document.createElement('canvas');
-  canvas.width = Math.round(picture.width * scale);
-  canvas.height = Math.round(picture.height * scale);
-  const ctx = canvas.getContext('2d');
-  if (!ctx) return Promise.reject(new Error('this browser cannot draw on a canvas'));
-  ctx.setTransform(scale, 0, 0, scale, 0, 0);
-  draw(canvasSurface(ctx), picture);
-  return new Promise((resolve, reject) => {
-    canvas.toBlob((b) => (b ? resolve(b) : reject(new Error('the PNG could not be made'))), 'image/png');
-  });
+  return canvasPng(picture.width, picture.height, scale, (ctx) => draw(canvasSurface(ctx), picture));
 }

@@ -5,6 +5,7 @@
 import { drawPicture } from '../draw/picture';
 import { svgStringSurface, xmlEscape } from '../draw/svg-surface';
 import { formatCount } from '../ui/format';
+import { pictureRoot, svgFile } from './picture-file';
 import { canvasScene, finestCount, type Scene2d } from './scene2d';
 
 export { xmlEscape };
@@ -24,25 +25,22 @@ export function svgRefusal(count: number): string | null {
   if (count <= SVG_MAX_POINTS) return null;
   return (
     `the SVG would hold ${formatCount(count)} points, more than the ${formatCount(SVG_MAX_POINTS)} an SVG ` +
-    'export takes (a file of over 50 MB, written while the page waits): the PNG draws the same picture, Points ' +
-    'CSV has every point, or show fewer levels'
+    'export takes (a file of over 50 MB, written while the page waits): the PNG draws the same picture, and ' +
+    "Points CSV holds the finest level's points; or show fewer levels"
   );
 }
 
+/** What to say of an SVG of `count` refined points that was made: that it is large, or nothing. */
+export function svgSizeNote(count: number): string | null {
+  if (count <= SVG_WARN_POINTS) return null;
+  return `The SVG holds all ${formatCount(count)} points: it is large and may open slowly. The PNG is lighter.`;
+}
+
 export function buildSvg(scene: Scene2d): string {
-  const { width: w, height: h, levels } = scene;
   const surface = svgStringSurface();
   drawPicture(surface, canvasScene(scene), scene.fig3);
   const desc =
-    `Made with asub. World box ${scene.viewBox.join(', ')}; ${finestCount(scene)} points at level ` + `${levels}.`;
-  return [
-    '<?xml version="1.0" encoding="UTF-8"?>',
-    `<svg xmlns="http://www.w3.org/2000/svg" width="${w}" height="${h}" viewBox="0 0 ${w} ${h}" ` +
-      'stroke-linejoin="round" stroke-linecap="round">',
-    `<title>${xmlEscape(scene.title)}</title>`,
-    `<desc>${xmlEscape(desc)}</desc>`,
-    surface.markup(),
-    '</svg>',
-    '',
-  ].join('\n');
+    `Made with asub. World box ${scene.viewBox.join(', ')}; ${finestCount(scene)} points at level ` +
+    `${scene.levels}.`;
+  return svgFile(pictureRoot(scene.width, scene.height), scene.title, desc, surface.markup());
 }

@@ -40,6 +40,16 @@ export function stillTyping(input: HTMLInputElement): boolean {
   return input.value === '';
 }
 
+/**
+ * Whether an input event is text typed, pasted or deleted (an `InputEvent` whose `inputType` says
+ * so); a step of the spin buttons or arrow keys is a plain `Event` in Chromium, and anything else a
+ * browser may send is applied at once as a step is (at worst as before the wait).
+ */
+function typedText(e: Event): boolean {
+  if (typeof InputEvent === 'undefined' || !(e instanceof InputEvent)) return false;
+  return /^(insert|delete)/.test(e.inputType) && e.inputType !== 'insertReplacementText';
+}
+
 /** How long typed digits wait for the next keystroke before they are applied (keystrokes come 100-300 ms apart). */
 export const TYPING_PAUSE_MS = 350;
 
@@ -63,7 +73,7 @@ export function whenTypingPauses(
   input.addEventListener('input', (e) => {
     cancel();
     if (stillTyping(input)) return;
-    if (typeof InputEvent !== 'undefined' && e instanceof InputEvent) timer = setTimeout(apply, pauseMs);
+    if (typedText(e)) timer = setTimeout(apply, pauseMs);
     else apply();
   });
   return { cancel };

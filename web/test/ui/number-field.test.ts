@@ -4,7 +4,14 @@ import { afterEach, beforeEach, describe, expect, it, vi } from 'vitest';
 import { TYPING_PAUSE_MS, whenTypingPauses } from '../../src/ui/number-field';
 
 /** What a browser fires for typed text (Node has no InputEvent); a step fires a plain Event. */
-class FakeInputEvent extends Event {}
+class FakeInputEvent extends Event {
+  constructor(
+    type: string,
+    readonly inputType = 'insertText',
+  ) {
+    super(type);
+  }
+}
 
 /** An <input type="number"> as far as whenTypingPauses reads one: its value and its events. */
 function field(value: string): HTMLInputElement {
@@ -29,6 +36,20 @@ describe('whenTypingPauses', () => {
     whenTypingPauses(input, apply);
     input.dispatchEvent(new Event('input'));
     expect(apply).toHaveBeenCalledTimes(1);
+  });
+
+  it('applies at once an input event that is no typing (a replacement a browser may send for a step)', () => {
+    const input = field('3');
+    const apply = vi.fn();
+    whenTypingPauses(input, apply);
+    input.dispatchEvent(new FakeInputEvent('input', 'insertReplacementText'));
+    input.dispatchEvent(new FakeInputEvent('input', ''));
+    expect(apply).toHaveBeenCalledTimes(2);
+    input.dispatchEvent(new FakeInputEvent('input', 'deleteContentBackward'));
+    input.dispatchEvent(new FakeInputEvent('input', 'insertFromPaste'));
+    expect(apply).toHaveBeenCalledTimes(2);
+    vi.advanceTimersByTime(TYPING_PAUSE_MS);
+    expect(apply).toHaveBeenCalledTimes(3);
   });
 
   it('applies typed digits once, a pause after the last keystroke', () => {
