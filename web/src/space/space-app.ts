@@ -20,8 +20,6 @@ import { sliceOf, toSpaceState } from './slice';
 import { mountSpaceView, type SpaceViewHandle } from './space-view';
 import type { SpaceViewState } from './state';
 
-export { toSpaceState };
-
 /** Whether two views refine with the same mask (or both with the scheme). */
 function sameMask(a: SpaceViewState, b: SpaceViewState): boolean {
   const key = (v: SpaceViewState): string => (v.mask ? drawingKey(v.points, v.arity, v.mask) : '');

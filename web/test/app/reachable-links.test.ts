@@ -20,7 +20,8 @@ import { readScalingArities } from '../../src/scaling/scaling-url';
 import { controlEdit, pointEdit } from '../../src/space/edits';
 import { controlPointsOf } from '../../src/space/geometry';
 import { orbit, zoomByWheel } from '../../src/space/projection';
-import { toSpaceState, withSpaceState } from '../../src/space/space-app';
+import { toSpaceState } from '../../src/space/slice';
+import { withSpaceState } from '../../src/space/space-app';
 import { cameraOf, type SpaceViewState, sanitizeState, withCamera } from '../../src/space/state';
 import { pinLocked } from '../../src/state/locks';
 import {
