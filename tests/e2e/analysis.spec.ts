@@ -128,6 +128,32 @@ test('Tables for a = 5 and an even scheme: rows and columns of the paper', async
   expect(await cells(page, '2k+1')).toEqual(['-1/16', '9/16', '9/16', '-1/16']);
 });
 
+test("an arity the 2D picture's level cannot take lowers that level here, and says so", async ({ page }) => {
+  // The 2D playground's 20 points at level 4 and a = 101 would make 2,081,208,020 points: the
+  // scaling view, which shows no level, refused the table of a scheme the README offers for any a.
+  const errors = await open(page, 'view=scaling&pts=4&a=3&tab=mask');
+  await expect(page.getByTestId('mask-table')).toHaveAttribute('data-arity', '3');
+  await page.getByTestId('scheme-arity').fill('101');
+  await page.getByTestId('scheme-arity').press('Enter');
+  await expect(page.getByTestId('mask-table')).toHaveAttribute('data-arity', '101');
+  await expect(page.getByTestId('notice')).toContainText('its level goes from 4 to 2');
+  await expect(page.getByTestId('scheme-arity')).not.toHaveAttribute('aria-invalid', 'true');
+  await expect.poll(() => new URL(page.url()).searchParams.get('lv')).toBe('2');
+  expect(new URL(page.url()).searchParams.get('a')).toBe('101');
+  // One undo step takes back both.
+  await page.getByTestId('scheme-points').focus();
+  await page.keyboard.press('Control+z');
+  await expect(page.getByTestId('mask-table')).toHaveAttribute('data-arity', '3');
+  await expect.poll(() => new URL(page.url()).searchParams.get('lv')).toBe('4');
+  // The 2D view shows its level: there the same arity is refused, the level kept.
+  await page.goto('./?pts=4&a=3');
+  await page.getByTestId('scheme-arity').fill('101');
+  await page.getByTestId('scheme-arity').press('Enter');
+  await expect(page.getByTestId('notice').filter({ hasText: 'Level 4 would make' })).toHaveCount(1);
+  await expect(page.getByTestId('scheme-levels')).toHaveValue('4');
+  expect(errors).toEqual([]);
+});
+
 test('copy as LaTeX and CSV: the clipboard or a text box to copy from', async ({ page }) => {
   await open(page, 'view=scaling&pts=3&a=3&tab=mask');
   // Headless Chromium without the clipboard permission refuses the write: the fallback shows.

@@ -6,9 +6,9 @@
 // goes through Actions.setScheme, which refuses what the 2D view could not draw, and the side
 // panel's scheme controls drive the 3D view through the store.
 
-import { drawingKey, schemeError } from '../core/schemes';
-import type { Actions } from '../state/actions';
-import { budgetProblem, levelWithinBudget, maskOverflowProblem } from '../state/budget';
+import { drawingKey } from '../core/schemes';
+import type { Actions, SchemeChange } from '../state/actions';
+import { maskOverflowProblem } from '../state/budget';
 import { historyOutlook } from '../state/doc-parts';
 import { type AppState, POINT_BUDGET } from '../state/state';
 import type { Store } from '../state/store';
@@ -118,22 +118,6 @@ function changeKey(s: AppState, v: SpaceViewState): string {
 }
 
 /**
- * Lowers the 2D level, in the scheme's undo step, when the new arity of `v` would take the 2D
- * picture over the budget: the 2D playground shares the scheme, the 3D view does not show it, and a
- * link does the same (plane-url). Nothing when the scheme is no scheme, or locked, or the level is.
- */
-function lowerSharedLevel(store: Store, v: SpaceViewState): { from: number; to: number } | null {
-  const s = store.get();
-  if (schemeError(v.points, v.arity) || (['points', 'arity', 'levels'] as const).some((k) => s.lock.includes(k))) {
-    return null;
-  }
-  const to = levelWithinBudget(s.shapes, v.arity, s.levels, s.closed);
-  if (to === s.levels || budgetProblem(s.shapes, v.arity, to, s.closed)) return null;
-  store.set({ ...s, levels: to }, { key: 'scheme' });
-  return { from: s.levels, to };
-}
-
-/**
  * The view's Undo and Redo (the page's one history: an undo here may take back an edit of another
  * view, and the buttons' titles say so beforehand), kept enabled from the store.
  */
@@ -171,18 +155,17 @@ export function mountSpaceApp(el: HTMLElement, store: Store, actions: Actions): 
     const schemeChanged = v.points !== s.points || v.arity !== s.arity;
     applying = true;
     try {
-      let lowered: { from: number; to: number } | null = null;
+      let lowered: SchemeChange['lowered'] = null;
       if (schemeChanged) {
-        lowered = lowerSharedLevel(store, v);
-        const why = actions.setScheme(v.points, v.arity);
+        // The 2D level is not shown here: one that the new scheme takes over the budget goes down.
+        const change = actions.changeScheme(v.points, v.arity, true);
+        const why = change.refusal;
         if (why) {
-          // Not reached today (lowerSharedLevel checks what setScheme refuses), but a refused
-          // scheme must not leave the 2D level lowered.
-          if (lowered) store.set({ ...store.get(), levels: lowered.from }, { key: 'scheme' });
           applying = false;
           refuse(why.startsWith('No such scheme') ? why : `The 2D playground shares the scheme: ${why}`);
           return;
         }
+        lowered = change.lowered;
       }
       if (lowered) {
         handle?.notify([

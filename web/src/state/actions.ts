@@ -2,7 +2,7 @@
 // returns the reason it was refused (shown in place by the caller); a refused request changes nothing.
 
 import { schemeError } from '../core/schemes';
-import { budgetProblem, type Refusal } from './budget';
+import { budgetProblem, levelWithinBudget, type Refusal } from './budget';
 import { maskName } from './mask-name';
 import {
   type AppState,
@@ -24,6 +24,13 @@ import type { Store } from './store';
 
 export type { Refusal } from './budget';
 
+/** What a scheme change did: why it was refused, or the 2D level it lowered to fit the budget. */
+export interface SchemeChange {
+  readonly refusal: Refusal;
+  /** The 2D playground's level before and after, when it was lowered (the change was applied). */
+  readonly lowered: { readonly from: number; readonly to: number } | null;
+}
+
 function sameMask(a: UserMaskSpec | null, b: UserMaskSpec | null): boolean {
   if (a === null || b === null) return a === b;
   const same =
@@ -43,19 +50,41 @@ export class Actions {
   }
 
   setScheme(points: number, arity: number): Refusal {
-    if (this.locked('points') && points !== this.s.points) return 'The number of points is locked in this link.';
-    if (this.locked('arity') && arity !== this.s.arity) return 'The arity is locked in this link.';
-    if (!Number.isInteger(points) || !Number.isInteger(arity)) return 'Points and arity must be whole numbers.';
+    return this.changeScheme(points, arity, false).refusal;
+  }
+
+  /**
+   * The family (N, a), shared by every view. A scheme that would take the 2D playground's picture
+   * over the budget at its level is refused, or, with `lowerLevel` (asked where that level is not
+   * shown: the user chose a scheme, not a level they cannot see), the level goes down to the highest
+   * that fits, in the same undo step, and the change says so. The budget counts what the 2D view
+   * draws: with a typed mask drawn (`src=mask`) the family's arity does not change its points.
+   */
+  changeScheme(points: number, arity: number, lowerLevel: boolean): SchemeChange {
+    const refused = (refusal: string): SchemeChange => ({ refusal, lowered: null });
+    if (this.locked('points') && points !== this.s.points)
+      return refused('The number of points is locked in this link.');
+    if (this.locked('arity') && arity !== this.s.arity) return refused('The arity is locked in this link.');
+    if (!Number.isInteger(points) || !Number.isInteger(arity))
+      return refused('Points and arity must be whole numbers.');
     const err = schemeError(points, arity);
-    if (err) return `No such scheme: ${err}. ${this.keptSchemeNote()}`;
-    const budget = budgetProblem(this.s.shapes, arity, this.s.levels, this.s.closed);
-    if (budget) return budget;
-    if (points === this.s.points && arity === this.s.arity) return null;
+    if (err) return refused(`No such scheme: ${err}. ${this.keptSchemeNote()}`);
+    const { shapes, closed } = this.s;
+    const drawn = drawnArity({ ...this.s, arity });
+    let levels = this.s.levels;
+    const budget = budgetProblem(shapes, drawn, levels, closed);
+    if (budget) {
+      if (!lowerLevel || this.locked('levels')) return refused(budget);
+      levels = levelWithinBudget(shapes, drawn, levels, closed);
+      if (budgetProblem(shapes, drawn, levels, closed)) return refused(budget);
+    }
+    if (points === this.s.points && arity === this.s.arity) return { refusal: null, lowered: null };
     // Overlay arities that make no scheme with the new points go (a link could not hold them).
     const scalingArities = this.s.scalingArities.filter((a) => schemeProblem(points, a) === null);
     const kept = scalingArities.length === this.s.scalingArities.length ? this.s.scalingArities : scalingArities;
-    this.store.set({ ...this.s, points, arity, scalingArities: kept }, { key: 'scheme' });
-    return null;
+    const from = this.s.levels;
+    this.store.set({ ...this.s, points, arity, levels, scalingArities: kept }, { key: 'scheme' });
+    return { refusal: null, lowered: levels === from ? null : { from, to: levels } };
   }
 
   /** What a refused scheme leaves drawn: the family's scheme, or the mask every view draws instead. */

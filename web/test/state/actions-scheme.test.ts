@@ -37,3 +37,42 @@ describe('a scheme the family has not', () => {
     expect(why).not.toContain('The picture still shows');
   });
 });
+
+describe("a scheme the 2D picture's level cannot take", () => {
+  // DEFAULT_STATE's polygons at level 4: a = 101 makes over 2e9 points, a = 31 about 18e6.
+  const at = (over: Partial<typeof DEFAULT_STATE> = {}) => new Store({ ...DEFAULT_STATE, ...over }, () => 0);
+  const count = (s: typeof DEFAULT_STATE, arity: number, level: number) =>
+    s.shapes.reduce((n, shape) => n + shape.length * arity ** level, 0);
+
+  it('is refused where the level is shown, and nothing changes', () => {
+    const store = at();
+    const before = store.get();
+    const change = new Actions(store).changeScheme(before.points, 101, false);
+    expect(change.refusal).toMatch(/^Level 4 would make .* points, over the budget/);
+    expect(change.lowered).toBeNull();
+    expect(store.get()).toBe(before);
+  });
+  it('elsewhere lowers the level to the highest that fits, in one undo step', () => {
+    const store = at();
+    const before = store.get();
+    const change = new Actions(store).changeScheme(before.points, 101, true);
+    expect(change).toEqual({ refusal: null, lowered: { from: 4, to: 2 } });
+    expect(store.get()).toMatchObject({ arity: 101, levels: 2 });
+    expect(count(store.get(), 101, 2)).toBeLessThanOrEqual(10_000_000);
+    expect(count(store.get(), 101, 3)).toBeGreaterThan(10_000_000);
+    store.undo();
+    expect(store.get()).toMatchObject({ arity: before.arity, levels: 4 });
+  });
+  it('keeps a locked level, and refuses', () => {
+    const store = at({ lock: ['levels'] });
+    const change = new Actions(store).changeScheme(3, 101, true);
+    expect(change.refusal).toMatch(/^Level 4 would make/);
+    expect(store.get().arity).toBe(DEFAULT_STATE.arity);
+  });
+  it('with a typed mask drawn, the family arity does not count: the 2D picture keeps its points', () => {
+    const store = at({ userMask: TENSION, paramValue: '1/16', source: 'mask' });
+    const change = new Actions(store).changeScheme(3, 101, false);
+    expect(change).toEqual({ refusal: null, lowered: null });
+    expect(store.get()).toMatchObject({ arity: 101, levels: 4 });
+  });
+});

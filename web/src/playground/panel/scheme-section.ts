@@ -2,8 +2,9 @@
 
 import type { SchemeInfo } from '../../core/schemes';
 import { maskName } from '../../state/mask-name';
-import { type AppState, drawnMask, MAX_ARITY, MAX_LEVELS, MIN_ARITY } from '../../state/state';
+import { type AppState, drawnMask, MAX_ARITY, MAX_LEVELS, MIN_ARITY, POINT_BUDGET } from '../../state/state';
 import { h, NoticeSlot, setProp, setText } from '../../ui/dom';
+import { formatCount } from '../../ui/format';
 import { holdsNumber, keptUnlessNumber, whenTypingPauses } from '../../ui/number-field';
 import type { PlaneActions } from '../plane-actions';
 import { pointsSelect, type Section, section } from './parts';
@@ -15,6 +16,8 @@ export class SchemeSection implements Section {
   private readonly arityIn: HTMLInputElement;
   private readonly levelsIn: HTMLInputElement;
   private readonly schemeNotice: NoticeSlot;
+  /** What a scheme change did to the 2D level, where that level is not shown. */
+  private readonly levelChangeNotice: NoticeSlot;
   private readonly schemeName = h('p', { class: 'scheme-name', 'data-testid': 'scheme-name' });
   /** What the controls last showed, so that a refused value the user holds stays in place. */
   private shown: { points: number; arity: number; levels: number } | null = null;
@@ -42,6 +45,7 @@ export class SchemeSection implements Section {
     );
     this.el = section('Scheme', grid, this.schemeName);
     this.schemeNotice = new NoticeSlot(this.el);
+    this.levelChangeNotice = new NoticeSlot(this.el, 'info');
     this.levelsNotice = new NoticeSlot(this.el);
     // A new N goes with the scheme's arity when the arity field holds no number.
     this.pointsSel.addEventListener('change', () => {
@@ -65,8 +69,20 @@ export class SchemeSection implements Section {
 
   private onScheme(left: boolean): void {
     const empty = keptUnlessNumber(this.arityIn, 'Arity a', this.actions.store.get().arity, left);
-    const r = empty ?? this.actions.setScheme(Number(this.pointsSel.value), Number(this.arityIn.value));
+    // Outside the 2D view its level is not shown: a scheme over the budget there lowers it.
+    const lowerLevel = this.actions.store.get().view !== '2d';
+    const change = empty
+      ? null
+      : this.actions.changeScheme(Number(this.pointsSel.value), Number(this.arityIn.value), lowerLevel);
+    const r = empty ?? change?.refusal ?? null;
     this.schemeNotice.set(r);
+    const lowered = change?.lowered;
+    if (lowered) {
+      this.levelChangeNotice.set(
+        `The 2D playground shares the scheme: its level goes from ${lowered.from} to ${lowered.to}, within the ` +
+          `budget of ${formatCount(POINT_BUDGET)} points.`,
+      );
+    }
     this.pointsSel.setAttribute('aria-invalid', String(r !== null && !empty));
     this.arityIn.setAttribute('aria-invalid', String(r !== null && !(empty && left)));
   }
@@ -86,6 +102,7 @@ export class SchemeSection implements Section {
       this.pointsSel.value = String(s.points);
       this.arityIn.value = String(s.arity);
       this.schemeNotice.set(null);
+      this.levelChangeNotice.set(null);
       this.pointsSel.removeAttribute('aria-invalid');
       this.arityIn.removeAttribute('aria-invalid');
     }
