@@ -2,6 +2,7 @@ import { describe, expect, it } from 'vitest';
 import {
   add,
   compare,
+  coreReads,
   equalSteps,
   type Rational,
   rational,
@@ -9,6 +10,7 @@ import {
   readRational,
   scale,
   sub,
+  toNumber,
 } from '../../src/design/sweep/rational';
 import { SweepClient, type SweepWorkerLike } from '../../src/design/sweep/sweep-client';
 import { classRegions } from '../../src/design/sweep/sweep-plot';
@@ -55,6 +57,31 @@ describe('exact parameter values', () => {
     expect(sweepProblem(r('0'), r('1'), 1)).toMatch(/from 2 to 10,000/);
     expect(sweepProblem(r('0'), r('1'), 2.5)).toMatch(/whole number/);
     expect(sweepProblem(null, r('1'), 5)).toMatch(/lower end/);
+  });
+  it('writes long runs of zeros as an exponent, which reads back exactly', () => {
+    const big = rational(25n * 10n ** 306n, 3n);
+    expect(rationalText(big)).toBe('25e306/3');
+    expect(readRational(rationalText(big))).toEqual(big);
+    expect(rationalText(rational(1n, 10n ** 9n))).toBe('1/1000000000');
+    expect(rationalText(rational(-(10n ** 10n), 1n))).toBe('-1e10');
+    expect(rationalText(rational(0n, 1n))).toBe('0');
+  });
+  it('gives the nearest double, or an infinity, for values of any length', () => {
+    expect(toNumber(rational(10n ** 400n, 3n * 10n ** 399n))).toBeCloseTo(10 / 3, 14);
+    expect(toNumber(rational(10n ** 400n, 1n))).toBe(Infinity);
+    expect(toNumber(rational(-(10n ** 400n), 7n))).toBe(-Infinity);
+    expect(toNumber(rational(1n, 10n ** 400n))).toBe(0);
+    expect(toNumber(rational(-1n, 16n))).toBe(-0.0625);
+  });
+  it('refuses ends beyond the doubles and values the core cannot read, and takes 0 to 1e308', () => {
+    const r = readRational;
+    // Before: 21 NaN attributes in the plot, and "longer than 256 characters" at 4 of 5 values.
+    expect(sweepProblem(r('-1e400'), r('1'), 5)).toMatch(/lower end is beyond ±1.8e308/);
+    expect(sweepProblem(r('-1e300'), r('1'), 5)).toMatch(/need numbers of 301 digits, more than the core reads/);
+    expect(sweepProblem(r('0'), r('1e308'), 5)).toBeNull();
+    const values = equalSteps(r('0')!, r('1e308')!, 5);
+    expect(values.map(rationalText)).toEqual(['0', '25e306', '5e307', '75e306', '1e308']);
+    expect(values.every(coreReads)).toBe(true);
   });
 });
 
@@ -157,6 +184,30 @@ describe('the bisection of a class boundary', () => {
     expect([r.b.low, r.b.high, r.tried]).toEqual(['3157/16384', '1579/8192', 11]);
     r = located('1', '1/10', '10');
     expect([r.b.low, r.b.high]).toEqual(halved('1', '1/10', '10'));
+  });
+
+  it('asks the core only values it can read, and keeps the bracket where the next would not be', () => {
+    const tried: string[] = [];
+    const analyse: Analyser = (value) => {
+      tried.push(value);
+      return stepAnalyser([])(value);
+    };
+    const side = (value: string, continuity: number): SweepPoint => ({ ...analyse(value), value, x: 0, continuity });
+    // 0 to 2.5e307: split by magnitude at readable powers (1e154, not 2^511's 154 digits).
+    const [zero, far] = [side('0', 1), side('25e306', 0)];
+    tried.length = 0;
+    const b = locateBoundary(analyse, zero, far, q('0'), q('25e306'));
+    expect(b.withinTolerance).toBe(true);
+    expect(tried.every((t) => coreReads(q(t)))).toBe(true);
+    expect(tried[0]).toBe('1e154');
+    // Two neighbours of 151 digits: their midpoint has more than the core reads, so none is asked.
+    const lo = `1${'0'.repeat(149)}1`;
+    const hi = `1${'0'.repeat(149)}3`;
+    const [below, above] = [side(lo, 1), side(hi, 0)];
+    tried.length = 0;
+    const kept = locateBoundary(analyse, below, above, q(lo), q(hi));
+    expect(tried).toEqual([]);
+    expect([kept.low, kept.high, kept.withinTolerance]).toEqual([lo, hi, false]);
   });
 
   it('stops after MAX_BISECTION_STEPS values and says the bracket is wider than 1e-4', () => {

@@ -60,11 +60,60 @@ export const compare = (a: Rational, b: Rational): number => {
   return x < 0n ? -1 : x > 0n ? 1 : 0;
 };
 
-/** The exact text the core reads: "n" or "n/d". */
-export const rationalText = (r: Rational): string => (r.d === 1n ? String(r.n) : `${r.n}/${r.d}`);
+/** Trailing zeros from which an integer is written `me<k>`: "25e306", not 308 digits. */
+const ZEROS_AS_EXPONENT = 10;
 
-/** The value as a double, for plotting (the values here have short numerators and denominators). */
-export const toNumber = (r: Rational): number => Number(r.n) / Number(r.d);
+/** An integer's exact text, a long run of trailing zeros as an exponent. */
+function integerText(x: bigint): string {
+  const text = String(x);
+  const zeros = text.length - text.replace(/0+$/, '').length;
+  return zeros >= ZEROS_AS_EXPONENT && zeros < text.length ? `${text.slice(0, -zeros)}e${zeros}` : text;
+}
+
+/** The exact text the core reads: "n" or "n/d" ("3/320", "25e306/3"). */
+export const rationalText = (r: Rational): string =>
+  r.d === 1n ? integerText(r.n) : `${integerText(r.n)}/${integerText(r.d)}`;
+
+/**
+ * Most digits of a number and largest e-exponent the core reads in a value (MAX_DIGITS and
+ * MAX_DECIMAL_EXPONENT in core-rs/src/user/expr.rs).
+ */
+export const CORE_DIGITS = 100;
+export const CORE_EXPONENT = 400;
+
+/** Digits of the longest number in `rationalText(r)`, and its largest exponent. */
+export function textSize(r: Rational): { digits: number; exponent: number } {
+  const numbers = rationalText(r).replace('-', '').split('/');
+  const parts = numbers.map((t) => t.split('e'));
+  return {
+    digits: Math.max(...parts.map(([m]) => m.length)),
+    exponent: Math.max(...parts.map(([, e]) => Number(e ?? '0'))),
+  };
+}
+
+/** Whether the core reads `rationalText(r)` (its numbers short enough). */
+export function coreReads(r: Rational): boolean {
+  const { digits, exponent } = textSize(r);
+  return digits <= CORE_DIGITS && exponent <= CORE_EXPONENT;
+}
+
+const bitLength = (x: bigint): number => (x === 0n ? 0 : (x < 0n ? -x : x).toString(2).length);
+
+/**
+ * The value as a double, for plotting: the nearest, or +-Infinity beyond the doubles' range. A
+ * numerator or denominator too long for a double (1e400/3e399) is cut to its leading 64 bits and
+ * the power of two put back after the division.
+ */
+export function toNumber(r: Rational): number {
+  const [nBits, dBits] = [bitLength(r.n), bitLength(r.d)];
+  if (nBits <= 1000 && dBits <= 1000) return Number(r.n) / Number(r.d);
+  const [nCut, dCut] = [Math.max(nBits - 64, 0), Math.max(dBits - 64, 0)];
+  const lead = Number(r.n >> BigInt(nCut)) / Number(r.d >> BigInt(dCut));
+  // In two factors, so that 2^k beyond the doubles does not lose a result within them.
+  const k = nCut - dCut;
+  const half = Math.trunc(k / 2);
+  return lead * 2 ** half * 2 ** (k - half);
+}
 
 /** `count` values from `lo` to `hi` inclusive in equal exact steps: lo + (hi - lo) j/(count - 1). */
 export function equalSteps(lo: Rational, hi: Rational, count: number): Rational[] {

@@ -9,7 +9,10 @@
 import { formatCount } from '../../ui/format';
 import {
   add,
+  CORE_DIGITS,
+  CORE_EXPONENT,
   compare,
+  coreReads,
   equalSteps,
   negate,
   type Rational,
@@ -17,6 +20,7 @@ import {
   rationalText,
   scale,
   sub,
+  textSize,
   toNumber,
 } from './rational';
 import { classChangeProven } from './sweep-class';
@@ -106,6 +110,8 @@ export function locateBoundary(analyse: Analyser, lo: SweepPoint, hi: SweepPoint
     // before the cap), by magnitude beyond.
     const reach = scale(BOUNDARY_WIDTH, 1n << BigInt(MAX_BISECTION_STEPS - step), 1n);
     const mid = compare(sub(b, a), reach) <= 0 ? scale(add(a, b), 1n, 2n) : bisectionPoint(a, b);
+    // A point the core cannot read (a power of two of 300 digits between 0 and 1e308): the bracket stays.
+    if (!coreReads(mid)) break;
     const p = pointAt(analyse, mid);
     // Keep the half whose ends still differ (the side of `a` first: the lowest change is found).
     if (p.continuity !== pa.continuity) [b, pb] = [mid, p];
@@ -137,6 +143,18 @@ function floorLog2(q: Rational): number {
 }
 
 /**
+ * 2^m, or beyond what the core reads in a value (2^333 has 101 digits), the power of ten nearest
+ * to it ("1e154" for 2^511) if that too lies strictly between `small` and `large`: the web's
+ * values go to the core as text, where the core's own sweep splits at 2^m in rationals.
+ */
+function readablePower(m: number, small: Rational, large: Rational): Rational {
+  const two = rational(1n << BigInt(m), 1n);
+  if (coreReads(two)) return two;
+  const ten = rational(10n ** BigInt(Math.round(m * Math.LOG10E * Math.LN2)), 1n);
+  return compare(small, ten) < 0 && compare(ten, large) < 0 ? ten : two;
+}
+
+/**
  * Where to split [lo, hi] (lo < hi) too wide for halving to finish in the steps left, as the
  * core's sweep does: the midpoint, unless the ends' magnitudes differ by more than a factor 4
  * beyond 1, where halving takes a step for each power of two (a thousand for [0, 1e300]). There
@@ -152,7 +170,7 @@ export function bisectionPoint(lo: Rational, hi: Rational): Rational {
     if (compare(large, scale(small, 4n, 1n)) > 0) {
       // floor(log2) of the two differ by 2 or more: 2^m lies strictly between them.
       const m = Math.ceil((floorLog2(small) + floorLog2(large)) / 2);
-      const power = rational(1n << BigInt(m), 1n);
+      const power = readablePower(m, small, large);
       return hi.n > 0n ? power : negate(power);
     }
   }
@@ -166,6 +184,23 @@ export function sweepProblem(lo: Rational | null, hi: Rational | null, count: nu
   if (compare(lo, hi) >= 0) return 'the lower end must be below the upper end';
   if (!Number.isInteger(count) || count < MIN_SWEEP_COUNT || count > MAX_SWEEP_COUNT)
     return `the number of values must be a whole number from ${MIN_SWEEP_COUNT} to ${MAX_COUNT_TEXT}`;
+  for (const [end, v] of [
+    ['lower', lo],
+    ['upper', hi],
+  ] as const) {
+    if (!Number.isFinite(toNumber(v)))
+      return `the ${end} end is beyond ±1.8e308, the largest number the plot can place`;
+  }
+  // Every value goes to the core as exact text; one it cannot read would be a value without analysis.
+  const unread = equalSteps(lo, hi, count).find((v) => !coreReads(v));
+  if (unread) {
+    const { digits, exponent } = textSize(unread);
+    const size = exponent > CORE_EXPONENT ? `an exponent of ${exponent}` : `numbers of ${digits} digits`;
+    return (
+      `the values in equal steps from ${rationalText(lo)} to ${rationalText(hi)} need ${size}, more than the core ` +
+      `reads (${CORE_DIGITS} digits, exponents up to ${CORE_EXPONENT}): choose ends nearer in size, or fewer digits`
+    );
+  }
   return null;
 }
 
