@@ -103,6 +103,12 @@ export function readCoefficients(text: string): Read<string[]> {
 
 export function readArity(text: string): Read<number> {
   const t = text.trim();
+  // "1e9" is a whole number too: out of range, not mistyped ("1e1" is 10).
+  const e = /^\d+(?:\.\d*)?e\+?\d+$/i.test(t) ? Number(t) : Number.NaN;
+  if (Number.isInteger(e) || e === Infinity) {
+    if (e >= MIN_ARITY && e <= MAX_ARITY) return { ok: true, value: e };
+    return { ok: false, why: `the arity must be from ${MIN_ARITY} to ${MAX_ARITY}, not ${quoted(t)}` };
+  }
   if (!/^\d+$/.test(t)) return { ok: false, why: `the arity ${quoted(t)} is not a whole number` };
   const a = magnitude(t);
   if (a < MIN_ARITY || a > MAX_ARITY)

@@ -52,9 +52,8 @@ function parseTriples(s: string): Read<number[] | null> {
   const out: number[] = [];
   for (let i = 0; i < triples.length; i++) {
     const xyz = triples[i].split(',').map(readNumber);
-    if (xyz.length !== 3 || xyz.some((x) => x === null || Math.abs(x) > MAX_CP)) {
-      return bad(`point ${i + 1} is ${show(triples[i])}, not x,y,z`);
-    }
+    if (xyz.length !== 3 || xyz.some((x) => x === null)) return bad(`point ${i + 1} is ${show(triples[i])}, not x,y,z`);
+    if (xyz.some((x) => Math.abs(x as number) > MAX_CP)) return bad(`point ${i + 1} is beyond ±${MAX_CP}`);
     out.push(...(xyz as number[]));
   }
   return ok(out);

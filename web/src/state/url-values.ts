@@ -42,11 +42,16 @@ export function show(v: string, max = 40): string {
   return JSON.stringify(clean.length > max ? `${clean.slice(0, max)}…` : clean);
 }
 
+/**
+ * A whole number from `lo` to `hi`. Written as a decimal ("1e9", "3.0", 12 digits), a whole number
+ * is one all the same: out of range it is refused as such, not as "not a whole number" (which sent
+ * a reader looking for a typo that was not there); in range it is read.
+ */
 export function intIn(s: string, lo: number, hi: number): Read<number> {
-  const x = readInt(s);
-  if (x === null) return bad(`${show(s)} is not a whole number`);
-  if (x < lo || x > hi) return bad(`${x} is outside ${lo}..${hi}`);
-  return ok(x);
+  const x = readInt(s) ?? (NUMBER.test(s) && s.length <= 40 ? Number(s) : null);
+  if (x === null || (Number.isFinite(x) && !Number.isInteger(x))) return bad(`${show(s)} is not a whole number`);
+  if (x < lo || x > hi) return bad(`${readInt(s) === null ? show(s) : x} is outside ${lo}..${hi}`);
+  return ok(x === 0 ? 0 : x);
 }
 
 export function numIn(s: string, lo: number, hi: number): Read<number> {

@@ -71,6 +71,11 @@ describe('typing a mask', () => {
     expect(readFirst('1.5')).toMatchObject({ why: 'the first index "1.5" is not a whole number' });
     expect(readArity('99999999')).toEqual({ ok: false, why: 'the arity must be from 2 to 1001, not 99999999' });
     expect(readArity('9'.repeat(40))).toMatchObject({ why: expect.stringMatching(/not 9{24}…$/) });
+    // In e-notation too: "1e9" was "not a whole number".
+    expect(readArity('1e9')).toEqual({ ok: false, why: 'the arity must be from 2 to 1001, not "1e9"' });
+    expect(readArity('1e400')).toMatchObject({ why: expect.stringContaining('must be from 2 to 1001') });
+    expect(readArity('1e1')).toEqual({ ok: true, value: 10 });
+    expect(readArity('2.5e0').ok).toBe(false);
   });
 });
 

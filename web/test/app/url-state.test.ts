@@ -295,6 +295,15 @@ describe('URL codec', () => {
     expect(again.ignored).toEqual([]);
   });
 
+  it.each([
+    ['a=1e9', 'a: "1e9" is outside 2..1001'],
+    ['n=1e9', 'n: "1e9" is outside'],
+    ['view=3d&n=3&cp=1e7,0,0;0,1,0;0,0,1', 'cp: point 1 is beyond ±1000000'],
+    ['view=3d&n=3&cp=1,0,0;0,x,0;0,0,1', 'cp: point 2 is "0,x,0", not x,y,z'],
+  ])('%s is refused for what it is', (q, why) => {
+    expect(parse(q).ignored.join('\n')).toContain(why);
+  });
+
   it('keeps an invalid scheme pair out: an even arity with 3 points falls back to a = 3', () => {
     const r = parse('pts=3&a=4');
     expect(r.state.points).toBe(3);
