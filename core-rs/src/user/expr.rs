@@ -175,6 +175,16 @@ fn lex(chars: &[char]) -> Result<Vec<Token>, ExprError> {
                 });
             }
             let name: String = chars[i..end].iter().collect();
+            // What a double prints for no number: read as a parameter's name, `Infinity, 2` was a
+            // mask in a parameter called Infinity.
+            if ["nan", "inf", "infinity"].iter().any(|n| name.eq_ignore_ascii_case(n)) {
+                return Err(ExprError {
+                    position,
+                    reason: format!(
+                        "{name:?} is not a number: a coefficient is exact (a name stands for the parameter)"
+                    ),
+                });
+            }
             tokens.push(Token { kind: Kind::Name(name.clone()), position, text: name });
             i = end;
         } else {

@@ -44,6 +44,9 @@ export function checkCoefficient(t: string): string | null {
     if (c === ')' && --depth < 0) return `${quoted(t)}: character ${i + 1} closes a bracket that was not opened`;
   }
   if (depth > 0) return `${quoted(t)}: a bracket is not closed`;
+  // As the core refuses them (user/expr.rs): no parameter is called Infinity.
+  const notANumber = /(?<![\p{L}\p{N}_])(?:nan|inf|infinity)(?![\p{L}\p{N}_])/iu.exec(t);
+  if (notANumber) return `${quoted(t)}: ${JSON.stringify(notANumber[0])} is not a number: a coefficient is exact`;
   if (/\/\s*0+(?:\.0*)?\s*$/.test(t)) return `${quoted(t)} divides by zero`;
   return null;
 }

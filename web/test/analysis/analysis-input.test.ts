@@ -71,6 +71,12 @@ describe('typing a mask', () => {
     expect(readFirst('1.5')).toMatchObject({ why: 'the first index "1.5" is not a whole number' });
     expect(readArity('99999999')).toEqual({ ok: false, why: 'the arity must be from 2 to 1001, not 99999999' });
     expect(readArity('9'.repeat(40))).toMatchObject({ why: expect.stringMatching(/not 9{24}…$/) });
+    // What a double prints for no number is no parameter's name.
+    expect(checkCoefficient('-Infinity')).toBe('"-Infinity": "Infinity" is not a number: a coefficient is exact');
+    expect(checkCoefficient('NaN')).toContain('"NaN" is not a number');
+    expect(checkCoefficient('1/2 + inf')).toContain('"inf" is not a number');
+    expect(checkCoefficient('info + 1')).toBeNull();
+    expect(checkCoefficient('w_inf')).toBeNull();
     // In e-notation too: "1e9" was "not a whole number".
     expect(readArity('1e9')).toEqual({ ok: false, why: 'the arity must be from 2 to 1001, not "1e9"' });
     expect(readArity('1e400')).toMatchObject({ why: expect.stringContaining('must be from 2 to 1001') });

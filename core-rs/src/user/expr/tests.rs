@@ -67,6 +67,11 @@ fn errors_name_the_character() {
     for bad in ["NaN?", "inf#", "0x10", "1e", "--", "3 4"] {
         assert!(parse_coefficient(bad).is_err(), "{bad}");
     }
+    for bad in ["NaN", "-Infinity", "1/2 + inf", "INF*w"] {
+        assert!(error(bad).reason.contains("is not a number"), "{bad}");
+    }
+    assert_eq!(error("1/2 + inf").position, 7);
+    assert!(parse_coefficient("info").is_ok(), "a name that only begins like one is a name");
     // `1e` is 1 followed by a parameter named e: refused for want of an operator.
     assert!(error("1e").reason.contains("operator"));
 }
