@@ -83,3 +83,23 @@ test('a story step that is not in the picture is reported and left out', async (
   await expect(page.getByTestId('notice')).toContainText('story:');
   await expect(status(page)).toHaveText('');
 });
+
+test('a vertex the shape has not is refused with a notice, and the story stays where it was', async ({ page }) => {
+  // Before, 5 or -1 left the story on its vertex without a word, and 2.5 went to vertex 3.
+  await page.goto(`./?${LINK}&story=1,0,1,s,1`);
+  const vertex = page.getByTestId('story-vertex');
+  await expect(vertex).toHaveAttribute('max', '3');
+  for (const typed of ['4', '-1', '2.5']) {
+    await vertex.fill(typed);
+    await vertex.press('Enter');
+    await expect(page.getByTestId('story').getByTestId('notice')).toContainText('The story stays at vertex 1');
+    await expect(vertex).toHaveValue('1');
+    await expect.poll(() => param(page)).toBe('1,0,1,s,1');
+  }
+  await expect(page.getByTestId('story').getByTestId('notice')).toContainText('vertex must be a whole number');
+  await vertex.fill('3');
+  await vertex.press('Enter');
+  await expect.poll(() => param(page)).toBe('1,0,3,s,1');
+  await expect(page.getByTestId('story').getByTestId('notice')).toHaveCount(0);
+  await expect(status(page)).toContainText('next to vertex 3');
+});

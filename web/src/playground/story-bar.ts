@@ -5,7 +5,7 @@
 
 import type { Actions } from '../state/actions';
 import { type AppState, STORY_SPEEDS, type Story } from '../state/state';
-import { h, setAttr, setProp, setText } from '../ui/dom';
+import { h, NoticeSlot, setAttr, setProp, setText } from '../ui/dom';
 import { isLastStep, nextStep, previousStep, startStory } from './story';
 
 export class StoryBar {
@@ -24,6 +24,8 @@ export class StoryBar {
   });
   private readonly status = h('span', { class: 'story-status', 'data-testid': 'story-status', 'aria-live': 'polite' });
   private timer = 0;
+  /** Why a typed vertex was not taken. */
+  private readonly notice: NoticeSlot;
 
   constructor(
     private readonly get: () => AppState,
@@ -41,14 +43,13 @@ export class StoryBar {
       'data-testid': 'story',
     });
     this.el.append(this.toggle, controls, this.status);
+    this.notice = new NoticeSlot(this.el);
     this.toggle.addEventListener('click', () => this.set(this.get().story ? null : startStory(this.get())));
     this.back.addEventListener('click', () => this.step(-1));
     this.forward.addEventListener('click', () => this.step(1));
     this.play.addEventListener('click', () => (this.timer ? this.pause() : this.start()));
     this.speed.addEventListener('change', () => this.edit({ speed: Number(this.speed.value) }));
-    this.vertex.addEventListener('change', () =>
-      this.edit({ vertex: Math.max(0, Math.round(Number(this.vertex.value))) }),
-    );
+    this.vertex.addEventListener('change', () => this.onVertex());
     this.el.addEventListener('keydown', (e) => {
       if (e.target === this.vertex || e.target === this.speed) return;
       if (e.key === 'ArrowRight' || e.key === 'ArrowLeft') {
@@ -61,6 +62,28 @@ export class StoryBar {
   private set(story: Story | null): void {
     if (story === null) this.pause();
     this.actions.setStory(story);
+  }
+
+  /** A typed vertex: taken when the story's shape has it, else refused with a notice, the story kept. */
+  private onVertex(): void {
+    const s = this.get();
+    const t = s.story;
+    if (!t) return;
+    const last = (s.shapes[t.shape]?.length ?? 0) - 1;
+    const text = this.vertex.value.trim();
+    const v = Number(text);
+    const why =
+      text === '' || !Number.isInteger(v)
+        ? `The vertex must be a whole number from 0 to ${last}.`
+        : v < 0 || v > last
+          ? `Shape ${t.shape + 1} has vertices 0 to ${last}.`
+          : null;
+    this.notice.set(why && `${why} The story stays at vertex ${t.vertex}.`);
+    if (why) {
+      this.vertex.value = String(t.vertex);
+      return;
+    }
+    this.edit({ vertex: v });
   }
 
   private edit(patch: Partial<Story>): void {
@@ -115,6 +138,9 @@ export class StoryBar {
     setProp(this.forward, 'disabled', t !== null && isLastStep(t, s.levels));
     setProp(this.speed, 'disabled', t === null);
     setProp(this.vertex, 'disabled', t === null);
+    if (t === null) this.notice.set(null);
+    const shape = t ? s.shapes[t.shape] : undefined;
+    setAttr(this.vertex, 'max', shape ? String(shape.length - 1) : '');
     if (t) {
       this.speed.value = String(t.speed);
       if (document.activeElement !== this.vertex) this.vertex.value = String(t.vertex);
