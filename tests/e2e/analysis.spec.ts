@@ -177,7 +177,8 @@ test('the analysis panel shows C^1, not C^2 for the binary 4-point scheme', asyn
   await expect(panel.getByTestId('smoothness-class')).toHaveText('C¹, not C²');
   await expect(panel.locator('[data-fact="holder"]')).toHaveText('[1.9999, 2]');
   await expect(panel.locator('[data-fact="reproduction"]')).toHaveText('≤ 3');
-  await expect(panel.locator('[data-fact="support"]')).toHaveText('[-3, 3]');
+  await expect(panel.locator('[data-fact="support"]')).toHaveText('[−3, 3]');
+  await expect(panel.locator('[data-fact="support"]')).toHaveAttribute('data-value', '[-3, 3]');
 });
 
 test('the analysis panel follows the scheme live', async ({ page }) => {
@@ -199,7 +200,7 @@ test('a typed mask is analysed: the DLG 4-point mask is C^1, not C^2, and the li
   await expect(result).toHaveAttribute('data-state', 'ready', { timeout: 20_000 });
   await expect(result).toHaveAttribute('data-class', 'C^1, not C^2');
   await expect(result.getByTestId('mask-plot')).toBeVisible();
-  await expect(result.locator('[data-fact="support"]')).toHaveText('[-3, 3]');
+  await expect(result.locator('[data-fact="support"]')).toHaveText('[−3, 3]');
   await expect(editor.getByTestId('notice')).toHaveCount(0);
   // Its scaling function joins the plot, dashed, with its support.
   await expect(page.getByTestId('scaling-plot')).toHaveAttribute('data-curves', '2');

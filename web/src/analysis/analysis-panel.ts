@@ -27,7 +27,12 @@ function factsList(a: Analysis): HTMLElement {
   const dl = h('dl', { class: 'facts analysis-facts' });
   for (const f of analysisFacts(a)) {
     if (f.key === 'class') continue;
-    dl.append(h('dt', { text: f.label }), h('dd', { text: f.value, title: f.title, 'data-fact': f.key }));
+    // A typographic minus where a number begins ("[−3, 3]", as the readouts write it); the plain text in data-value.
+    const shown = f.value.replace(/(^|[[(\s,])-(?=\d)/g, '$1\u2212');
+    dl.append(
+      h('dt', { text: f.label }),
+      h('dd', { text: shown, title: f.title, 'data-fact': f.key, 'data-value': f.value }),
+    );
   }
   return dl;
 }

@@ -60,7 +60,10 @@ export function importCsv(text: string): ImportResult {
     }
     seenData = true;
     if (fields.length !== 2) {
-      return fail(`${quote(body)} has ${fields.length} fields; expected two numbers x,y`, lineNo);
+      return fail(
+        `${quote(body)} has ${fields.length} field${fields.length === 1 ? '' : 's'}; expected two numbers x,y`,
+        lineNo,
+      );
     }
     const xy: number[] = [];
     for (const f of fields) {
