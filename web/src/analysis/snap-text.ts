@@ -38,8 +38,10 @@ export function snapText(sn: Snapped): string {
   const typed = sn.sum_rules_as_typed !== sn.sum_rules ? ` (${sn.sum_rules_as_typed} as typed)` : '';
   const zeros =
     sn.kept_typed_zeros === false ? ' (every coefficient moved: the typed zeros could not all be kept)' : '';
+  // A snap changes something; a change under the least double (1e-400 typed) arrives as 0.
+  const change = sn.largest_change > 0 ? sn.largest_change.toExponential(2) : 'below 1e-323, too small for a double';
   return (
     `${imposed(sn)}. Analysed and drawn is the nearest exact mask summing to a with ${count(sn.sum_rules)}${typed}; ` +
-    `the largest change of a coefficient is ${sn.largest_change.toExponential(2)}${zeros}.`
+    `the largest change of a coefficient is ${change}${zeros}.`
   );
 }

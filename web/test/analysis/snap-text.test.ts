@@ -52,5 +52,9 @@ describe('the notice of snapped decimals', () => {
     ).toMatch(
       /sum rule 1 holds only to rounding.*\(every coefficient moved: the typed zeros could not all be kept\)\.$/,
     );
+    // 1e-400, 2 with a = 2: the change is exact in the core and 0 as a double ("0.00e+0" before).
+    expect(snapText({ ...base, largest_change: 0, sum_rules: 0, sum_rules_as_typed: 0, normalised: true })).toContain(
+      'the largest change of a coefficient is below 1e-323, too small for a double.',
+    );
   });
 });
