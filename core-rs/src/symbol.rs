@@ -8,8 +8,9 @@
 use crate::error::{Error, Result};
 use crate::mask::Mask;
 use num_bigint::BigInt;
+use num_integer::Integer;
 use num_rational::BigRational;
-use num_traits::Zero;
+use num_traits::{One, Zero};
 
 /// `aP(z) = z^shift ((1/a)(1 - z^a)/(1 - z))^power S(z)`, with `S(z) = sum_i factor[i] z^i`.
 #[derive(Clone, Debug, PartialEq, Eq)]
@@ -29,12 +30,13 @@ impl Symbol {
     /// [`Error::NotDivisible`] when the division leaves a remainder.
     pub fn factor(mask: &Mask, power: u32) -> Result<Symbol> {
         let a = mask.arity() as usize;
-        let mut poly = mask.coefficients().to_vec();
+        let (mut poly, denominator) = over_common_denominator(mask.coefficients());
         for done in 0..power {
-            poly = divide_by_b(&poly, a).ok_or(Error::NotDivisible { power, divides: done })?;
+            poly = divide_integers_by_b(&poly, a).ok_or(Error::NotDivisible { power, divides: done })?;
         }
-        let scale = BigRational::from_integer(BigInt::from(mask.arity()).pow(power)) / BigInt::from(mask.arity());
-        Ok(Symbol { shift: mask.first(), power, factor: poly.into_iter().map(|c| c * &scale).collect() })
+        let scale = BigInt::from(mask.arity()).pow(power) / BigInt::from(mask.arity());
+        let factor = poly.into_iter().map(|c| BigRational::new(c * &scale, denominator.clone())).collect();
+        Ok(Symbol { shift: mask.first(), power, factor })
     }
 
     /// Factors out the largest power of `(1/a) B(z)` that divides the symbol.
@@ -50,9 +52,9 @@ impl Symbol {
 /// `k - 1`.
 pub fn sum_rule_order(mask: &Mask) -> u32 {
     let a = mask.arity() as usize;
-    let mut poly = mask.coefficients().to_vec();
+    let (mut poly, _) = over_common_denominator(mask.coefficients());
     let mut order = 0;
-    while let Some(q) = divide_by_b(&poly, a) {
+    while let Some(q) = divide_integers_by_b(&poly, a) {
         order += 1;
         poly = q;
     }
@@ -61,22 +63,38 @@ pub fn sum_rule_order(mask: &Mask) -> u32 {
 
 /// `c(z) / (1 + z + ... + z^(a-1))` when the division is exact, else `None`.
 pub fn divide_by_b(c: &[BigRational], a: usize) -> Option<Vec<BigRational>> {
-    if c.len() < a {
+    let (numerators, denominator) = over_common_denominator(c);
+    let q = divide_integers_by_b(&numerators, a)?;
+    Some(q.into_iter().map(|n| BigRational::new(n, denominator.clone())).collect())
+}
+
+/// `c_i = n_i / d` with one denominator `d`, the least common multiple of the coefficients'.
+///
+/// The divisions by `B` then add integers: `B` is monic with integer coefficients, so the quotient
+/// of an integer polynomial, when exact, has integer coefficients. In rationals every addition
+/// reduced its sum by a gcd: the factored symbol of the 11-point scheme at `a = 1001` (11,000
+/// coefficients, 11 divisions) took 350 ms in wasm, on the page's thread.
+fn over_common_denominator(c: &[BigRational]) -> (Vec<BigInt>, BigInt) {
+    let denominator = c.iter().fold(BigInt::one(), |l, r| l.lcm(r.denom()));
+    let numerators = c.iter().map(|r| r.numer() * (&denominator / r.denom())).collect();
+    (numerators, denominator)
+}
+
+/// [`divide_by_b`] of an integer polynomial: multiply by `(1 - z)`, then divide by `(1 - z^a)`
+/// with the recurrence `q_i = e_i + q_{i-a}`; a nonzero remainder means `B` does not divide.
+fn divide_integers_by_b(c: &[BigInt], a: usize) -> Option<Vec<BigInt>> {
+    if c.len() < a || a == 0 {
         return None;
     }
     // e = c (1 - z), degree deg(c) + 1.
-    let mut e = Vec::with_capacity(c.len() + 1);
-    for i in 0..=c.len() {
-        let hi = if i < c.len() { c[i].clone() } else { BigRational::zero() };
-        let lo = if i > 0 { c[i - 1].clone() } else { BigRational::zero() };
-        e.push(hi - lo);
-    }
-    // q = e / (1 - z^a): q_i = e_i + q_{i-a}; degree len(e) - 1 - a.
-    let qlen = e.len() - a;
-    let mut q: Vec<BigRational> = Vec::with_capacity(e.len());
-    for (i, ei) in e.iter().enumerate() {
-        let prev = if i >= a { q[i - a].clone() } else { BigRational::zero() };
-        q.push(ei.clone() + prev);
+    let zero = BigInt::zero();
+    let e = (0..=c.len()).map(|i| c.get(i).unwrap_or(&zero) - if i > 0 { &c[i - 1] } else { &zero });
+    // q = e / (1 - z^a); degree len(e) - 1 - a.
+    let qlen = c.len() + 1 - a;
+    let mut q: Vec<BigInt> = Vec::with_capacity(c.len() + 1);
+    for (i, ei) in e.enumerate() {
+        let next = if i >= a { ei + &q[i - a] } else { ei };
+        q.push(next);
     }
     if q[qlen..].iter().any(|r| !r.is_zero()) {
         return None;
@@ -119,6 +137,15 @@ mod tests {
             let s2 = q(115 + 50 * a2 + 27 * a2 * a2, 192);
             assert_eq!(s.factor, vec![s0.clone(), s1.clone(), s2, s1, s0], "a={a}");
         }
+    }
+
+    #[test]
+    fn division_over_mixed_denominators_is_exact() {
+        // (1/2 + z/3)(1 + z + z^2) for a = 3, and a remainder when B does not divide.
+        let c = [q(1, 2), q(5, 6), q(5, 6), q(1, 3)];
+        assert_eq!(divide_by_b(&c, 3), Some(vec![q(1, 2), q(1, 3)]));
+        assert_eq!(divide_by_b(&[q(1, 2), q(5, 6), q(5, 7), q(1, 3)], 3), None);
+        assert_eq!(divide_by_b(&[q(1, 7)], 3), None);
     }
 
     #[test]
