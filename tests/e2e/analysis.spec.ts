@@ -128,6 +128,28 @@ test('Tables for a = 5 and an even scheme: rows and columns of the paper', async
   expect(await cells(page, '2k+1')).toEqual(['-1/16', '9/16', '9/16', '-1/16']);
 });
 
+test('Show decimals writes each entry as a decimal under it, and the link keeps it', async ({ page }) => {
+  // The decimal was only the entry's title: out of reach by keyboard or touch.
+  const errors = await open(page, 'view=scaling&pts=3&a=3&tab=mask');
+  const row = page.getByTestId('mask-table').locator('tr[data-row="3k+1"]');
+  await expect(row.getByTestId('entry-decimal').first()).toBeHidden();
+  await page.getByTestId('mask-decimals').check();
+  await expect(row.getByTestId('entry-decimal')).toHaveText(['−0.111111111111', '0.888888888889', '0.222222222222']);
+  await expect(row.getByTestId('entry-decimal').first()).toBeVisible();
+  await expect.poll(() => new URL(page.url()).searchParams.get('dec')).toBe('1');
+  await page.reload();
+  await expect(page.getByTestId('mask-decimals')).toBeChecked();
+  await expect(row.getByTestId('entry-decimal').first()).toBeVisible();
+  // A new scheme keeps the choice.
+  await page.getByTestId('scheme-arity').fill('5');
+  await page.getByTestId('scheme-arity').press('Enter');
+  await expect(page.getByTestId('mask-table')).toHaveAttribute('data-arity', '5');
+  await expect(page.getByTestId('mask-table').getByTestId('entry-decimal').first()).toBeVisible();
+  await page.getByTestId('mask-decimals').uncheck();
+  await expect.poll(() => new URL(page.url()).searchParams.get('dec')).toBeNull();
+  expect(errors).toEqual([]);
+});
+
 test("an arity the 2D picture's level cannot take lowers that level here, and says so", async ({ page }) => {
   // The 2D playground's 20 points at level 4 and a = 101 would make 2,081,208,020 points: the
   // scaling view, which shows no level, refused the table of a scheme the README offers for any a.

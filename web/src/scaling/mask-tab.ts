@@ -19,7 +19,8 @@ const MAX_TABLE_ROWS = 41;
 const ROMAN: Record<number, string> = { 3: 'Table I', 5: 'Table II' };
 
 const HOW_TO_READ =
-  'Row ak + l is the new point, column k + j the coarse point; the entry is p_{l−aj}. Hover an entry for its decimal.';
+  'Row ak + l is the new point, column k + j the coarse point; the entry is p_{l−aj}. Hover an entry, or show ' +
+  'the decimals, for its value as a decimal.';
 
 /** The rows shown: all of them, or the first and last MAX_TABLE_ROWS/2. */
 function shownRows(rows: number[]): { rows: number[]; cut: number } {

@@ -2,6 +2,7 @@
 // and copy-as-LaTeX/CSV buttons with a text box when the clipboard is refused.
 
 import { h } from '../ui/dom';
+import { minusSign } from '../ui/format';
 import { decimalText, isZeroText, offsetText } from '../ui/fraction';
 import { layoutCsv, layoutLatex } from './mask-export';
 import type { MaskLayout } from './mask-layout';
@@ -44,7 +45,8 @@ export function maskTableElement(t: MaskLayout, caption: string, testid = 'mask-
       const cell = math('inline', fractionMath(w));
       // Full-size fractions, as in the paper's tables.
       cell.setAttribute('displaystyle', 'true');
-      td.append(cell);
+      // Shown with "Show decimals" (the tab's class), for those who cannot hover for the title.
+      td.append(cell, h('span', { class: 'decimal', 'data-testid': 'entry-decimal', text: minusSign(decimalText(w)) }));
       tr.append(td);
     });
     body.append(tr);

@@ -3,6 +3,7 @@
 //   tab     plot | mask | smooth       the tab (the plot, Tables I/II, the smoothness table)
 //   sa      3,5                        arities overlaid in the scaling plot (besides `a`)
 //   deriv   0 | 1 | 2                  derivatives (divided differences) under the plot
+//   dec     1                          Tables I/II with each entry's decimal under it
 //
 // Each is written only when it differs from its default.
 
@@ -44,10 +45,15 @@ export function readScalingArities(v: string, points: number): Read<number[]> {
   return { ok: true, value: [...set].sort((x, y) => x - y) };
 }
 
+export function readDecimals(v: string): Read<boolean> {
+  if (v === '0' || v === '1') return { ok: true, value: v === '1' };
+  return { ok: false, why: `${quoted(v)} is not 0 or 1` };
+}
+
 type ScalingUrlState = ScalingSlice & SchemeSlice;
 
 export const scalingCodec: UrlCodec<ScalingUrlState> = {
-  params: ['tab', 'sa', 'deriv'],
+  params: ['tab', 'sa', 'deriv', 'dec'],
   read(raw, s: Draft<ScalingUrlState>, ignored) {
     take(raw, ignored, 'tab', readTab, (v) => (s.tab = v));
     take(
@@ -58,12 +64,14 @@ export const scalingCodec: UrlCodec<ScalingUrlState> = {
       (v) => (s.scalingArities = v),
     );
     take(raw, ignored, 'deriv', readDeriv, (v) => (s.deriv = v));
+    take(raw, ignored, 'dec', readDecimals, (v) => (s.decimals = v));
   },
   write(s) {
     const out: [string, string][] = [];
     if (s.tab !== 'plot') out.push(['tab', s.tab]);
     if (s.scalingArities.length > 0) out.push(['sa', s.scalingArities.join(',')]);
     if (s.deriv !== 0) out.push(['deriv', String(s.deriv)]);
+    if (s.decimals) out.push(['dec', '1']);
     return out;
   },
 };

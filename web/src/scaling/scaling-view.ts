@@ -49,6 +49,9 @@ class ScalingView implements MountedView {
   private keys: Record<ScalingTab, string> = { plot: '', mask: '', smooth: '' };
   private plotHost = h('div', { class: 'plot-host' });
   private plotNotes = h('div', { class: 'scaling-notes' });
+  /** Tables I/II's contents, under the tab's own "Show decimals" control. */
+  private maskContent = h('div');
+  private decimalsBox = h('input', { type: 'checkbox', 'data-testid': 'mask-decimals' });
   private aritiesIn: HTMLInputElement;
   private derivSel: HTMLSelectElement;
   private levelIn: HTMLInputElement;
@@ -109,9 +112,17 @@ class ScalingView implements MountedView {
       h('label', {}, 'Derivatives (divided differences)', this.derivSel),
     );
     this.notice = new NoticeSlot(controls, 'error');
+    this.decimalsBox.addEventListener('change', () =>
+      this.ctx.actions.setScaling({ decimals: this.decimalsBox.checked }),
+    );
     this.panes = {
       plot: h('div', { class: 'scaling-pane', 'data-pane': 'plot' }, controls, this.plotHost, this.plotNotes),
-      mask: h('div', { class: 'scaling-pane mask-section', 'data-pane': 'mask' }),
+      mask: h(
+        'div',
+        { class: 'scaling-pane mask-section', 'data-pane': 'mask' },
+        h('label', { class: 'mask-decimals' }, this.decimalsBox, ' Show decimals'),
+        this.maskContent,
+      ),
       smooth: h('div', { class: 'scaling-pane', 'data-pane': 'smooth' }),
     };
     el.append(bar, this.historyTools(), this.panes.plot, this.panes.mask, this.panes.smooth);
@@ -290,9 +301,11 @@ class ScalingView implements MountedView {
 
   private renderMask(s: AppState): void {
     const key = keyOf(s.points, s.arity, s.userMask, s.paramValue, s.source);
+    this.decimalsBox.checked = s.decimals;
+    this.panes.mask.classList.toggle('show-decimals', s.decimals);
     if (key === this.keys.mask) return;
     this.keys.mask = key;
-    this.panes.mask.replaceChildren(...maskTabContent(s));
+    this.maskContent.replaceChildren(...maskTabContent(s));
   }
 
   // ---- smoothness --------------------------------------------------------------------------------

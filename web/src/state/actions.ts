@@ -164,7 +164,7 @@ export class Actions {
    * The scaling view's tab, overlay arities and derivatives: view settings, not undone. The
    * callers validate (scaling/scaling-url.ts).
    */
-  setScaling(patch: Partial<Pick<AppState, 'tab' | 'scalingArities' | 'deriv'>>): Refusal {
+  setScaling(patch: Partial<Pick<AppState, 'tab' | 'scalingArities' | 'deriv' | 'decimals'>>): Refusal {
     this.store.set({ ...this.s, ...patch }, { record: false });
     return null;
   }

@@ -17,8 +17,16 @@ export interface ScalingSlice {
   readonly scalingArities: readonly number[];
   /** Derivatives shown under the scaling plot (URL `deriv`): 0, 1 or 2. */
   readonly deriv: 0 | 1 | 2;
+  /** Whether Tables I/II show each entry's decimal under it (URL `dec`); else it is the entry's tooltip. */
+  readonly decimals: boolean;
   /** The mask editor's mask (URL `um`, `ua`, `uf`), or null. */
   readonly userMask: UserMaskSpec | null;
 }
 
-export const DEFAULT_SCALING: ScalingSlice = { tab: 'plot', scalingArities: [], deriv: 0, userMask: null };
+export const DEFAULT_SCALING: ScalingSlice = {
+  tab: 'plot',
+  scalingArities: [],
+  deriv: 0,
+  decimals: false,
+  userMask: null,
+};

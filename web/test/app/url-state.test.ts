@@ -90,6 +90,7 @@ const state: fc.Arbitrary<AppState> = fc
     tab: fc.constantFrom(...SCALING_TABS),
     sa: fc.uniqueArray(fc.integer({ min: 2, max: 40 }), { maxLength: 5 }),
     deriv: fc.constantFrom(0 as const, 1 as const, 2 as const),
+    decimals: fc.boolean(),
     userMask: fc.option(
       fc.record({
         arity: fc.integer({ min: 2, max: 50 }),
