@@ -527,6 +527,9 @@ test('the sweep of the 4-point scheme shows its C^1 range and the published boun
   expect(await regionKinds(page)).toEqual(['0 settled', '1 settled', '0 settled']);
   await expect(page.getByTestId('sweep-reference')).toHaveCount(2);
   await expect(page.getByTestId('sweep-reference').nth(1)).toHaveAttribute('data-x', '0.19273');
+  // In the plot's right half the label reads leftwards from its line, inside the frame.
+  await expect(page.getByTestId('sweep-reference').nth(1).locator('text')).toHaveAttribute('text-anchor', 'end');
+  await expect(page.getByTestId('sweep-reference').nth(0).locator('text')).toHaveAttribute('text-anchor', 'start');
   // A click on the plot sets the parameter.
   const hit = page.getByTestId('sweep-hit');
   const box = (await hit.boundingBox())!;

@@ -201,13 +201,19 @@ function drawMarks(svg: Svg, d: SweepPlotData, f: Frame): void {
       .append('title')
       .text(boundaryText(b));
   }
-  d.references.forEach((r, i) => {
+  // Only the references in the range (one outside drew its line and label past the frame); a label
+  // in the right half reads leftwards from its line, so that it is not cut at the plot's edge.
+  const [left, right] = f.x.range();
+  const shown = d.references.filter((r) => r.x >= d.lo && r.x <= d.hi);
+  shown.forEach((r, i) => {
     const g = svg.append('g').attr('class', 'sweep-reference').attr('data-testid', 'sweep-reference');
     g.attr('data-x', r.x);
     vertical(g, f, r.x);
+    const rightward = f.x(r.x) < (left + right) / 2;
     g.append('text')
-      .attr('x', f.x(r.x) + 2)
+      .attr('x', f.x(r.x) + (rightward ? 3 : -3))
       .attr('y', f.top + 10 + 11 * i)
+      .attr('text-anchor', rightward ? 'start' : 'end')
       .text(r.label);
   });
   if (d.current !== null && d.current >= d.lo && d.current <= d.hi) {
