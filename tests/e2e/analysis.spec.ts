@@ -128,6 +128,20 @@ test('Tables for a = 5 and an even scheme: rows and columns of the paper', async
   expect(await cells(page, '2k+1')).toEqual(['-1/16', '9/16', '9/16', '-1/16']);
 });
 
+test('a mask whose cascade is one value (support a point) is drawn as a stem with one support label', async ({
+  page,
+}) => {
+  // The mask [2] with a = 2 satisfies no sum rule: before, the plot was empty and its labels read "0 0".
+  const errors = await open(page, 'view=scaling&src=mask&um=2&ua=2');
+  const plot = page.getByTestId('scaling-plot');
+  await expect(plot.locator('path.curve')).toHaveAttribute('data-point-count', '1');
+  await expect(plot.locator('path.curve')).toHaveAttribute('d', /^M[\d.]+,[\d.]+L[\d.]+,[\d.]+$/);
+  await expect(plot.locator('text.support-label')).toHaveCount(1);
+  await expect(plot.locator('text.support-label')).toHaveAttribute('text-anchor', 'middle');
+  await expect(plot.locator('line.support-mark')).toHaveCount(1);
+  expect(errors).toEqual([]);
+});
+
 test('Show decimals writes each entry as a decimal under it, and the link keeps it', async ({ page }) => {
   // The decimal was only the entry's title: out of reach by keyboard or touch.
   const errors = await open(page, 'view=scaling&pts=3&a=3&tab=mask');

@@ -87,7 +87,7 @@ function drawCurve(plot: GroupSel, g: GroupSel, c: PlotCurve, i: number, s: Seri
   const { x, y, p, top, h, opt } = frame;
   if (p === 0) {
     // The support: dashed verticals in the curve's colour.
-    for (const v of c.supportValues) {
+    for (const v of new Set(c.supportValues)) {
       plot
         .append('line')
         .attr('class', 'support-mark')
@@ -99,10 +99,15 @@ function drawCurve(plot: GroupSel, g: GroupSel, c: PlotCurve, i: number, s: Seri
     }
   }
   const idx = Array.from(s.xs, (_v, k) => k);
+  // A cascade with a single value (a mask like [2], whose support is a point) is a stem from 0:
+  // a path of one point draws nothing, and the plot looked empty.
+  const stem = s.xs.length === 1 ? `M${x(s.xs[0])},${y(0)}L${x(s.xs[0])},${y(s.ys[0])}` : null;
   const path =
+    stem ??
     line<number>()
       .x((k) => x(s.xs[k]))
-      .y((k) => y(s.ys[k]))(idx) ?? '';
+      .y((k) => y(s.ys[k]))(idx) ??
+    '';
   plot
     .append('path')
     .attr('class', 'curve')
@@ -119,14 +124,16 @@ function drawCurve(plot: GroupSel, g: GroupSel, c: PlotCurve, i: number, s: Seri
     .text(`${c.label}: ${s.xs.length} values at level ${c.level}`);
   if (p === 0 && !opt.compact) {
     // Exact support labels, one row per curve under the axis labels.
-    c.support.forEach((text, e) => {
+    // A support that is a point has one label, under it ("0 0" side by side before).
+    const point = c.support[0] === c.support[1];
+    c.support.slice(0, point ? 1 : 2).forEach((text, e) => {
       g.append('text')
         .attr('class', 'support-label')
         .attr('fill', c.color)
         .attr('x', x(c.supportValues[e]))
         .attr('y', top + h - 6 - 14 * i)
-        .attr('text-anchor', e === 0 ? 'start' : 'end')
-        .attr('dx', e === 0 ? 3 : -3)
+        .attr('text-anchor', point ? 'middle' : e === 0 ? 'start' : 'end')
+        .attr('dx', point ? 0 : e === 0 ? 3 : -3)
         .attr('data-value', text)
         .attr('data-arity', c.arity)
         .text(minusSign(text));
