@@ -4,7 +4,7 @@
 
 import { maskErrorAt } from '../core/schemes';
 import type { Actions } from '../state/actions';
-import { maskDrawProblem as drawProblem, maskOverflowProblem, type Refusal } from '../state/budget';
+import { budgetProblem, maskDrawProblem as drawProblem, maskOverflowProblem, type Refusal } from '../state/budget';
 import { type AppState, drawnMask, hasParameter, paramValueProblem, type UserMaskSpec } from '../state/state';
 import { shortenNumbers } from '../ui/format';
 import { type ParameterRange, rangeKeptFor } from './parameter-range';
@@ -20,6 +20,10 @@ export function setSource(actions: Actions, source: AppState['source']): Refusal
     if (!s.userMask) return 'Type a mask in the mask editor first (or take one from the library).';
     const why = drawProblem(s, s.userMask, s.paramValue);
     if (why) return why;
+  } else {
+    // The family again, at a level the mask's arity may have allowed and the family's does not.
+    const budget = budgetProblem(s.shapes, s.arity, s.levels, s.closed);
+    if (budget) return `The ${s.points}-point scheme with a = ${s.arity}: ${budget}`;
   }
   actions.store.set({ ...s, source });
   return null;

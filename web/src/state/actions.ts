@@ -57,8 +57,8 @@ export class Actions {
    * The family (N, a), shared by every view. A scheme that would take the 2D playground's picture
    * over the budget at its level is refused, or, with `lowerLevel` (asked where that level is not
    * shown: the user chose a scheme, not a level they cannot see), the level goes down to the highest
-   * that fits, in the same undo step, and the change says so. The budget counts what the 2D view
-   * draws: with a typed mask drawn (`src=mask`) the family's arity does not change its points.
+   * that fits, in the same undo step, and the change says so. The budget counts the family's arity
+   * even while a typed mask is drawn (`src=mask`): drawing the family again would draw it.
    */
   changeScheme(points: number, arity: number, lowerLevel: boolean): SchemeChange {
     const refused = (refusal: string): SchemeChange => ({ refusal, lowered: null });
@@ -70,13 +70,12 @@ export class Actions {
     const err = schemeError(points, arity);
     if (err) return refused(`No such scheme: ${err}. ${this.keptSchemeNote()}`);
     const { shapes, closed } = this.s;
-    const drawn = drawnArity({ ...this.s, arity });
     let levels = this.s.levels;
-    const budget = budgetProblem(shapes, drawn, levels, closed);
+    const budget = budgetProblem(shapes, arity, levels, closed);
     if (budget) {
       if (!lowerLevel || this.locked('levels')) return refused(budget);
-      levels = levelWithinBudget(shapes, drawn, levels, closed);
-      if (budgetProblem(shapes, drawn, levels, closed)) return refused(budget);
+      levels = levelWithinBudget(shapes, arity, levels, closed);
+      if (budgetProblem(shapes, arity, levels, closed)) return refused(budget);
     }
     if (points === this.s.points && arity === this.s.arity) return { refusal: null, lowered: null };
     // Overlay arities that make no scheme with the new points go (a link could not hold them).
@@ -184,6 +183,12 @@ export class Actions {
     if (mask && s.source === 'mask') {
       const budget = budgetProblem(s.shapes, mask.arity, s.levels, s.closed);
       if (budget) return `Every view draws your mask: ${budget}`;
+    }
+    // Cleared while drawn, the family is drawn again: at a level the mask's smaller arity allowed,
+    // it may not fit.
+    if (!mask && s.source === 'mask') {
+      const budget = budgetProblem(s.shapes, s.arity, s.levels, s.closed);
+      if (budget) return `Clearing the mask draws the ${s.points}-point scheme with a = ${s.arity} again: ${budget}`;
     }
     const paramRange = param ? s.paramRange : null;
     this.store.set({ ...s, userMask: mask, paramValue, paramRange, source: mask ? s.source : 'family' });

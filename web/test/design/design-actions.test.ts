@@ -52,6 +52,15 @@ describe('drawing the mask', () => {
     expect(wide.store.get()).toBe(before);
     expect(wide.actions.undo()).toBe(false);
   });
+  it('does not draw the family again at a level only the mask fits', () => {
+    // The square at level 20: 4,194,304 points with Chaikin (a = 2), 13,947,137,604 with a = 3.
+    const { store, actions } = setup({ userMask: CHAIKIN, source: 'mask', levels: 20 });
+    const before = store.get();
+    expect(setSource(actions, 'family')).toMatch(
+      /^The 3-point scheme with a = 3: Level 20 would make .* over the budget/,
+    );
+    expect(store.get()).toBe(before);
+  });
   it('is pinned by lock=mask', () => {
     const { store, actions } = setup({ userMask: CHAIKIN, lock: ['mask'] });
     setSource(actions, 'mask');

@@ -69,10 +69,19 @@ describe("a scheme the 2D picture's level cannot take", () => {
     expect(change.refusal).toMatch(/^Level 4 would make/);
     expect(store.get().arity).toBe(DEFAULT_STATE.arity);
   });
-  it('with a typed mask drawn, the family arity does not count: the 2D picture keeps its points', () => {
+  it('counts the family with a typed mask drawn: drawing the family again would draw it', () => {
     const store = at({ userMask: TENSION, paramValue: '1/16', source: 'mask' });
-    const change = new Actions(store).changeScheme(3, 101, false);
-    expect(change).toEqual({ refusal: null, lowered: null });
-    expect(store.get()).toMatchObject({ arity: 101, levels: 4 });
+    const actions = new Actions(store);
+    expect(actions.changeScheme(3, 101, false).refusal).toMatch(/^Level 4 would make/);
+    expect(actions.changeScheme(3, 101, true)).toEqual({ refusal: null, lowered: { from: 4, to: 2 } });
+  });
+  it('does not clear a drawn mask into a family over the budget', () => {
+    // The default's 20 points at level 12: 81,920 with the mask (a = 2), 10,628,820 with the family (a = 3).
+    const store = at({ userMask: TENSION, paramValue: '1/16', source: 'mask', levels: 12 });
+    const before = store.get();
+    expect(new Actions(store).setMask(null, null)).toMatch(
+      /^Clearing the mask draws the 3-point scheme with a = 3 again: /,
+    );
+    expect(store.get()).toBe(before);
   });
 });
