@@ -34,8 +34,9 @@ impl Symbol {
         for done in 0..power {
             poly = divide_integers_by_b(&poly, a).ok_or(Error::NotDivisible { power, divides: done })?;
         }
-        let scale = BigInt::from(mask.arity()).pow(power) / BigInt::from(mask.arity());
-        let factor = poly.into_iter().map(|c| BigRational::new(c * &scale, denominator.clone())).collect();
+        // a^(power-1) = a^power / a: a fraction at power 0 (a mask with no sum rule).
+        let (up, down) = (BigInt::from(mask.arity()).pow(power), &denominator * BigInt::from(mask.arity()));
+        let factor = poly.into_iter().map(|c| BigRational::new(c * &up, down.clone())).collect();
         Ok(Symbol { shift: mask.first(), power, factor })
     }
 
@@ -137,6 +138,14 @@ mod tests {
             let s2 = q(115 + 50 * a2 + 27 * a2 * a2, 192);
             assert_eq!(s.factor, vec![s0.clone(), s1.clone(), s2, s1, s0], "a={a}");
         }
+    }
+
+    #[test]
+    fn no_sum_rule_factors_with_power_zero() {
+        // S = a^(0-1) Q = Q/a: the integer division a^0 / a once made every coefficient 0.
+        let mask = Mask::new(3, 0, vec![q(2, 1), q(1, 1)]).unwrap();
+        let s = Symbol::factor_maximal(&mask);
+        assert_eq!((s.power, s.factor), (0, vec![q(2, 3), q(1, 3)]));
     }
 
     #[test]
