@@ -553,6 +553,21 @@ test('the sweep of the ternary 4-point family shows the C^2 range (1/15, 1/9)', 
   expect(errors).toEqual([]);
 });
 
+test('a range holding no published value marks none; one wider than the doubles is refused', async ({ page }) => {
+  const errors = watch(page);
+  await page.goto(`./?view=2d&${SQUARE}&${TENSION}&src=mask&pv=1/16&pr=1/4,1/2`);
+  await runSweep(page, 3);
+  // 0 and 0.19273 lie outside [1/4, 1/2]: their lines and labels were drawn past the frame.
+  await expect(page.getByTestId('sweep-plot')).toBeVisible();
+  await expect(page.getByTestId('sweep-reference')).toHaveCount(0);
+  // Each end is a double, their span is not: the plot's scale would be NaN.
+  await page.goto(`./?view=2d&${SQUARE}&${TENSION}&src=mask&pv=1/16&pr=-1e308,1e308`);
+  await page.getByTestId('sweep-count').fill('5');
+  await page.getByTestId('sweep-run').click();
+  await expect(page.getByTestId('sweep').getByTestId('notice')).toContainText('the range is wider than 1.8e308');
+  expect(errors).toEqual([]);
+});
+
 test('a sweep can be cancelled, and a range of more than 10,000 values is refused', async ({ page }) => {
   const errors = watch(page);
   await page.goto(`./?view=2d&${SQUARE}&${TENSION}&src=mask&pv=1/16`);

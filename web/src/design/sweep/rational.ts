@@ -100,9 +100,10 @@ export function coreReads(r: Rational): boolean {
 const bitLength = (x: bigint): number => (x === 0n ? 0 : (x < 0n ? -x : x).toString(2).length);
 
 /**
- * The value as a double, for plotting: the nearest, or +-Infinity beyond the doubles' range. A
- * numerator or denominator too long for a double (1e400/3e399) is cut to its leading 64 bits and
- * the power of two put back after the division.
+ * The value as a double, for plotting: within a few units of the last place (the nearest while
+ * numerator and denominator are under 2^1000), or +-Infinity beyond the doubles' range. One too
+ * long for a double (1e400/3e399) is cut to its leading 64 bits, the power of two put back after
+ * the division.
  */
 export function toNumber(r: Rational): number {
   const [nBits, dBits] = [bitLength(r.n), bitLength(r.d)];

@@ -191,6 +191,8 @@ export function sweepProblem(lo: Rational | null, hi: Rational | null, count: nu
     if (!Number.isFinite(toNumber(v)))
       return `the ${end} end is beyond ±1.8e308, the largest number the plot can place`;
   }
+  if (!Number.isFinite(toNumber(hi) - toNumber(lo)))
+    return 'the range is wider than 1.8e308, more than the plot can place';
   // Every value goes to the core as exact text; one it cannot read would be a value without analysis.
   const unread = equalSteps(lo, hi, count).find((v) => !coreReads(v));
   if (unread) {
