@@ -6,7 +6,7 @@
 // mask (their sum, ...) and says why not.
 
 import { MAX_ARITY, MIN_ARITY } from '../state/state';
-import type { Read } from '../state/url-values';
+import { type Read, wholeNumber } from '../state/url-values';
 
 /** Most coefficients accepted (the core takes more; drawing and analysis are made for far shorter masks). */
 export const MAX_COEFFICIENTS = 400;
@@ -106,10 +106,10 @@ export function readCoefficients(text: string): Read<string[]> {
 
 export function readArity(text: string): Read<number> {
   const t = text.trim();
-  // "1e9" is a whole number too: out of range, not mistyped ("1e1" is 10).
-  const e = /^\d+(?:\.\d*)?e\+?\d+$/i.test(t) ? Number(t) : Number.NaN;
-  if (Number.isInteger(e) || e === Infinity) {
-    if (e >= MIN_ARITY && e <= MAX_ARITY) return { ok: true, value: e };
+  // "1e9" is a whole number too: out of range, not mistyped ("1e1" is 10, "3.0" is 3), as in a link.
+  const decimal = /^\d+$/.test(t) ? null : wholeNumber(t);
+  if (decimal !== null) {
+    if (decimal >= MIN_ARITY && decimal <= MAX_ARITY) return { ok: true, value: decimal };
     return { ok: false, why: `the arity must be from ${MIN_ARITY} to ${MAX_ARITY}, not ${quoted(t)}` };
   }
   if (!/^\d+$/.test(t)) return { ok: false, why: `the arity ${quoted(t)} is not a whole number` };

@@ -35,6 +35,25 @@ export function readInt(s: string): number | null {
   return x === 0 ? 0 : x;
 }
 
+/**
+ * The whole number a decimal text writes exactly ("1e9", "3.0", "120e-1"; not "1e-400" or
+ * "2.0000000000000001", which a double would round to one), as a double (Infinity past them), or
+ * null. Decided from the digits, not from the rounded double.
+ */
+export function wholeNumber(s: string): number | null {
+  const m = s.length <= 40 ? /^-?(\d*)(?:\.(\d*))?(?:e([+-]?\d+))?$/i.exec(s) : null;
+  if (!m || (m[1] === '' && (m[2] ?? '') === '')) return null;
+  const fraction = m[2] ?? '';
+  const significant = `${m[1]}${fraction}`.replace(/^0+/, '');
+  if (significant === '') return 0;
+  // value = (significant without its trailing zeros) * 10^power
+  const zeros = significant.length - significant.replace(/0+$/, '').length;
+  const power = Number(m[3] ?? '0') - fraction.length + zeros;
+  if (power < 0) return null;
+  const x = Number(s);
+  return x === 0 ? 0 : x;
+}
+
 /** A value as shown in a notice: quoted, at most `max` characters, control characters replaced. */
 export function show(v: string, max = 40): string {
   // biome-ignore lint/suspicious/noControlCharactersInRegex: control characters are what it replaces
@@ -48,8 +67,8 @@ export function show(v: string, max = 40): string {
  * a reader looking for a typo that was not there); in range it is read.
  */
 export function intIn(s: string, lo: number, hi: number): Read<number> {
-  const x = readInt(s) ?? (NUMBER.test(s) && s.length <= 40 ? Number(s) : null);
-  if (x === null || (Number.isFinite(x) && !Number.isInteger(x))) return bad(`${show(s)} is not a whole number`);
+  const x = readInt(s) ?? wholeNumber(s);
+  if (x === null) return bad(`${show(s)} is not a whole number`);
   if (x < lo || x > hi) return bad(`${readInt(s) === null ? show(s) : x} is outside ${lo}..${hi}`);
   return ok(x === 0 ? 0 : x);
 }

@@ -82,6 +82,10 @@ describe('typing a mask', () => {
     expect(readArity('1e400')).toMatchObject({ why: expect.stringContaining('must be from 2 to 1001') });
     expect(readArity('1e1')).toEqual({ ok: true, value: 10 });
     expect(readArity('2.5e0').ok).toBe(false);
+    expect(readArity('3.0')).toEqual({ ok: true, value: 3 });
+    expect(readArity('1.00000000000000001e1')).toMatchObject({
+      why: 'the arity "1.00000000000000001e1" is not a whole number',
+    });
   });
 });
 
