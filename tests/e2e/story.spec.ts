@@ -92,11 +92,12 @@ test('a vertex the shape has not is refused with a notice, and the story stays w
   for (const typed of ['4', '-1', '2.5']) {
     await vertex.fill(typed);
     await vertex.press('Enter');
-    await expect(page.getByTestId('story').getByTestId('notice')).toContainText('The story stays at vertex 1');
+    await expect(page.getByTestId('story').getByTestId('notice')).toHaveText(
+      'Shape 1 has vertices 0 to 3. The story stays at vertex 1.',
+    );
     await expect(vertex).toHaveValue('1');
     await expect.poll(() => param(page)).toBe('1,0,1,s,1');
   }
-  await expect(page.getByTestId('story').getByTestId('notice')).toContainText('vertex must be a whole number');
   await vertex.fill('3');
   await vertex.press('Enter');
   await expect.poll(() => param(page)).toBe('1,0,3,s,1');

@@ -3,7 +3,7 @@
 // anywhere in the bar. They work embedded and locked: a story changes how the picture is shown,
 // not the picture.
 
-import type { Actions } from '../state/actions';
+import type { Actions, Refusal } from '../state/actions';
 import { type AppState, STORY_SPEEDS, type Story } from '../state/state';
 import { h, NoticeSlot, setAttr, setProp, setText } from '../ui/dom';
 import { isLastStep, nextStep, previousStep, startStory } from './story';
@@ -64,31 +64,19 @@ export class StoryBar {
     this.actions.setStory(story);
   }
 
-  /** A typed vertex: taken when the story's shape has it, else refused with a notice, the story kept. */
+  /** A typed vertex: taken when the story's shape has it, else refused (setStory says why), the story kept. */
   private onVertex(): void {
-    const s = this.get();
-    const t = s.story;
+    const t = this.get().story;
     if (!t) return;
-    const last = (s.shapes[t.shape]?.length ?? 0) - 1;
     const text = this.vertex.value.trim();
-    const v = Number(text);
-    const why =
-      text === '' || !Number.isInteger(v)
-        ? `The vertex must be a whole number from 0 to ${last}.`
-        : v < 0 || v > last
-          ? `Shape ${t.shape + 1} has vertices 0 to ${last}.`
-          : null;
+    const why = this.edit({ vertex: text === '' ? Number.NaN : Number(text) });
     this.notice.set(why && `${why} The story stays at vertex ${t.vertex}.`);
-    if (why) {
-      this.vertex.value = String(t.vertex);
-      return;
-    }
-    this.edit({ vertex: v });
+    if (why) this.vertex.value = String(t.vertex);
   }
 
-  private edit(patch: Partial<Story>): void {
+  private edit(patch: Partial<Story>): Refusal {
     const t = this.get().story;
-    if (t) this.actions.setStory({ ...t, ...patch });
+    return t ? this.actions.setStory({ ...t, ...patch }) : null;
   }
 
   private step(by: 1 | -1): void {

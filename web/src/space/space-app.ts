@@ -7,14 +7,13 @@
 // panel's scheme controls drive the 3D view through the store.
 
 import { drawingKey } from '../core/schemes';
-import type { Actions, SchemeChange } from '../state/actions';
+import { type Actions, loweredLevelNote, type SchemeChange } from '../state/actions';
 import { maskOverflowProblem } from '../state/budget';
 import { historyOutlook } from '../state/doc-parts';
-import { type AppState, POINT_BUDGET } from '../state/state';
+import type { AppState } from '../state/state';
 import type { Store } from '../state/store';
 import type { MountedView } from '../state/view';
 import { h } from '../ui/dom';
-import { formatCount } from '../ui/format';
 import { undoButtons } from '../ui/undo-buttons';
 import { sliceOf, toSpaceState } from './slice';
 import { mountSpaceView, type SpaceViewHandle } from './space-view';
@@ -168,10 +167,7 @@ export function mountSpaceApp(el: HTMLElement, store: Store, actions: Actions): 
         lowered = change.lowered;
       }
       if (lowered) {
-        handle?.notify([
-          `The 2D playground shares the scheme: its level goes from ${lowered.from} to ${lowered.to}, within ` +
-            `the budget of ${formatCount(POINT_BUDGET)} points.`,
-        ]);
+        handle?.notify([loweredLevelNote(lowered)]);
       }
       // After a scheme change, the same key folds the rest of the change (a preset's samples and
       // levels) into the scheme's undo step.

@@ -2,6 +2,7 @@
 // returns the reason it was refused (shown in place by the caller); a refused request changes nothing.
 
 import { schemeError } from '../core/schemes';
+import { formatCount } from '../ui/format';
 import { budgetProblem, levelWithinBudget, type Refusal } from './budget';
 import { maskName } from './mask-name';
 import {
@@ -13,6 +14,7 @@ import {
   type Hidden,
   hasParameter,
   MAX_LEVELS,
+  POINT_BUDGET,
   type Shape,
   type Story,
   schemeProblem,
@@ -36,6 +38,24 @@ function sameMask(a: UserMaskSpec | null, b: UserMaskSpec | null): boolean {
   const same =
     a.coefficients.length === b.coefficients.length && a.coefficients.every((c, i) => c === b.coefficients[i]);
   return same && a.arity === b.arity && a.first === b.first;
+}
+
+/** What a scheme change that lowered the 2D level says (the side panel's and the 3D view's notice). */
+export function loweredLevelNote(lowered: NonNullable<SchemeChange['lowered']>): string {
+  return (
+    `The 2D playground shares the scheme: its level goes from ${lowered.from} to ${lowered.to}, within the ` +
+    `budget of ${formatCount(POINT_BUDGET)} points.`
+  );
+}
+
+/** Why `vertex` of shape `shape` (both from 0) is no vertex of `shapes` (Fig. 3's and the story's), or null. */
+function vertexProblem(shapes: readonly Shape[], shape: number, vertex: number): Refusal {
+  const points = shapes[shape];
+  if (!points) return `There is no shape ${shape + 1}.`;
+  if (!Number.isInteger(vertex) || vertex < 0 || vertex >= points.length) {
+    return `Shape ${shape + 1} has vertices 0 to ${points.length - 1}.`;
+  }
+  return null;
 }
 
 export class Actions {
@@ -142,13 +162,8 @@ export class Actions {
   }
 
   setFig3(fig3: Fig3 | null): Refusal {
-    if (fig3) {
-      const shape = this.s.shapes[fig3.shape];
-      if (!shape) return `There is no shape ${fig3.shape + 1}.`;
-      if (!Number.isInteger(fig3.vertex) || fig3.vertex < 0 || fig3.vertex >= shape.length) {
-        return `Shape ${fig3.shape + 1} has vertices 0 to ${shape.length - 1}.`;
-      }
-    }
+    const why = fig3 && vertexProblem(this.s.shapes, fig3.shape, fig3.vertex);
+    if (why) return why;
     this.store.set({ ...this.s, fig3 });
     return null;
   }
@@ -197,6 +212,8 @@ export class Actions {
 
   /** The story's position and speed (a way of showing the picture, not an edit: not undone, never locked). */
   setStory(story: Story | null): Refusal {
+    const why = story && vertexProblem(this.s.shapes, story.shape, story.vertex);
+    if (why) return why;
     if (story !== null && !storyFits(this.s, story)) return 'That step of the story is not in this picture.';
     this.store.set({ ...this.s, story }, { record: false });
     return null;

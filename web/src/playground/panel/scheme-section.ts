@@ -1,10 +1,10 @@
 // The scheme: points N, arity a (shared by every view) and the 2D levels, with the scheme's name.
 
 import type { SchemeInfo } from '../../core/schemes';
+import { loweredLevelNote } from '../../state/actions';
 import { maskName } from '../../state/mask-name';
-import { type AppState, drawnMask, MAX_ARITY, MAX_LEVELS, MIN_ARITY, POINT_BUDGET } from '../../state/state';
+import { type AppState, drawnMask, MAX_ARITY, MAX_LEVELS, MIN_ARITY } from '../../state/state';
 import { h, NoticeSlot, setProp, setText } from '../../ui/dom';
-import { formatCount } from '../../ui/format';
 import { holdsNumber, keptUnlessNumber, whenTypingPauses } from '../../ui/number-field';
 import type { PlaneActions } from '../plane-actions';
 import { pointsSelect, type Section, section } from './parts';
@@ -78,10 +78,7 @@ export class SchemeSection implements Section {
     this.schemeNotice.set(r);
     const lowered = change?.lowered;
     if (lowered) {
-      this.levelChangeNotice.set(
-        `The 2D playground shares the scheme: its level goes from ${lowered.from} to ${lowered.to}, within the ` +
-          `budget of ${formatCount(POINT_BUDGET)} points.`,
-      );
+      this.levelChangeNotice.set(loweredLevelNote(lowered));
     }
     this.pointsSel.setAttribute('aria-invalid', String(r !== null && !empty));
     this.arityIn.setAttribute('aria-invalid', String(r !== null && !(empty && left)));
