@@ -8,7 +8,7 @@
 
 import { type LibraryScheme, schemeLibrary } from '../core/library';
 import type { AppState, MaskAtValue, ParamRange, UserMaskSpec } from '../state/state';
-import { readRational, toNumber } from './sweep/rational';
+import { readRational, toNumber } from '../ui/rational';
 import type { SweepReference } from './sweep/sweep-plot';
 
 export type ParameterRange = ParamRange;

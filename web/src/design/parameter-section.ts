@@ -5,9 +5,9 @@ import type { Actions, Refusal } from '../state/actions';
 import type { AppState } from '../state/state';
 import { maskParameter, paramValueProblem } from '../state/state';
 import { h, NoticeSlot, setProp, setText } from '../ui/dom';
+import { add, rationalText, readRational, scale, sub, toNumber } from '../ui/rational';
 import { setParamValue } from './design-actions';
 import { type ParameterRange, readRange } from './parameter-range';
-import { add, rationalText, readRational, scale, sub, toNumber } from './sweep/rational';
 
 /** Steps of the slider across the range. */
 const SLIDER_STEPS = 1000;

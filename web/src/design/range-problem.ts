@@ -5,7 +5,7 @@
 
 import { type ParamRange, paramValueProblem } from '../state/state';
 import { show } from '../state/url-values';
-import { compare, type Rational, readRational } from './sweep/rational';
+import { compare, type Rational, readRational } from '../ui/rational';
 
 /** Both ends read, or null. */
 export function readRange(r: ParamRange): { lo: Rational; hi: Rational } | null {

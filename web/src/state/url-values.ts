@@ -2,6 +2,8 @@
 // or a reason, never throws; a reason quotes the value shortened and with control characters
 // replaced, so that a hostile value is shown as text and never as markup.
 
+import { readRational } from '../ui/rational';
+
 export type Read<T> = { readonly ok: true; readonly value: T } | { readonly ok: false; readonly why: string };
 export const ok = <T>(value: T): Read<T> => ({ ok: true, value });
 export const bad = <T>(why: string): Read<T> => ({ ok: false, why });
@@ -38,19 +40,13 @@ export function readInt(s: string): number | null {
 /**
  * The whole number a decimal text writes exactly ("1e9", "3.0", "120e-1"; not "1e-400" or
  * "2.0000000000000001", which a double would round to one), as a double (Infinity past them), or
- * null. Decided from the digits, not from the rounded double.
+ * null. Decided from the exact value (ui/rational.ts), not from the rounded double; written plainly,
+ * without spaces, a sign + or a fraction bar.
  */
 export function wholeNumber(s: string): number | null {
-  const m = s.length <= 40 ? /^-?(\d*)(?:\.(\d*))?(?:e([+-]?\d+))?$/i.exec(s) : null;
-  if (!m || (m[1] === '' && (m[2] ?? '') === '')) return null;
-  const fraction = m[2] ?? '';
-  const significant = `${m[1]}${fraction}`.replace(/^0+/, '');
-  if (significant === '') return 0;
-  // value = (significant without its trailing zeros) * 10^power
-  const zeros = significant.length - significant.replace(/0+$/, '').length;
-  const power = Number(m[3] ?? '0') - fraction.length + zeros;
-  if (power < 0) return null;
-  const x = Number(s);
+  const r = /[\s/+]/.test(s) ? null : readRational(s);
+  if (r === null || r.d !== 1n) return null;
+  const x = Number(r.n);
   return x === 0 ? 0 : x;
 }
 

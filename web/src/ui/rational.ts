@@ -1,6 +1,6 @@
-// Exact rationals for the sweep's parameter values: the values are equal exact steps between the
-// typed ends, and the class boundaries are bisected exactly, so that the core gets each value as
-// exact text ("-1/16", "3/320") and the located interval is exactly what was tested.
+// Exact rationals read from and written as plain text ("-1/16", "0.0625", "25e306/3"): the sweep's
+// parameter values (equal exact steps between the typed ends, boundaries bisected exactly, each
+// given to the core as exact text) and the whole numbers of links and fields (url-values.ts).
 
 /** n/d in lowest terms, d > 0. */
 export interface Rational {
@@ -73,29 +73,6 @@ function integerText(x: bigint): string {
 /** The exact text the core reads: "n" or "n/d" ("3/320", "25e306/3"). */
 export const rationalText = (r: Rational): string =>
   r.d === 1n ? integerText(r.n) : `${integerText(r.n)}/${integerText(r.d)}`;
-
-/**
- * Most digits of a number and largest e-exponent the core reads in a value (MAX_DIGITS and
- * MAX_DECIMAL_EXPONENT in core-rs/src/user/expr.rs).
- */
-export const CORE_DIGITS = 100;
-export const CORE_EXPONENT = 400;
-
-/** Digits of the longest number in `rationalText(r)`, and its largest exponent. */
-export function textSize(r: Rational): { digits: number; exponent: number } {
-  const numbers = rationalText(r).replace('-', '').split('/');
-  const parts = numbers.map((t) => t.split('e'));
-  return {
-    digits: Math.max(...parts.map(([m]) => m.length)),
-    exponent: Math.max(...parts.map(([, e]) => Number(e ?? '0'))),
-  };
-}
-
-/** Whether the core reads `rationalText(r)` (its numbers short enough). */
-export function coreReads(r: Rational): boolean {
-  const { digits, exponent } = textSize(r);
-  return digits <= CORE_DIGITS && exponent <= CORE_EXPONENT;
-}
 
 const bitLength = (x: bigint): number => (x === 0n ? 0 : (x < 0n ? -x : x).toString(2).length);
 

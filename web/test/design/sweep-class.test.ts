@@ -2,11 +2,11 @@
 // 4-point scheme near w = 0 (C^1 for every 0 < w < 0.19273, but C^1 proven only from about 3/5120)
 // against its upper end w* = 0.19273 and the ternary 4-point family's C^2 range (1/15, 1/9).
 import { describe, expect, it } from 'vitest';
-import { readRational } from '../../src/design/sweep/rational';
 import { classChangeProven, classKind } from '../../src/design/sweep/sweep-class';
 import { classRegions } from '../../src/design/sweep/sweep-plot';
 import { type Analyser, runSweep, type SweepPoint } from '../../src/design/sweep/sweep-run';
 import { boundaryCount, boundaryText, regionName } from '../../src/design/sweep/sweep-text';
+import { readRational } from '../../src/ui/rational';
 
 type Facts = Omit<SweepPoint, 'value' | 'x'>;
 

@@ -5,11 +5,11 @@ import { fileURLToPath } from 'node:url';
 import { beforeAll, describe, expect, it } from 'vitest';
 import { initSync } from '../../../core-rs/pkg/asub.js';
 import { analysisJson, smoothnessAt } from '../../src/core/schemes';
-import { add, rational, rationalText, readRational, sub } from '../../src/design/sweep/rational';
 import { classKind } from '../../src/design/sweep/sweep-class';
 import { classRegions } from '../../src/design/sweep/sweep-plot';
 import { pointOfAnalysis, pointOfSmoothness } from '../../src/design/sweep/sweep-point';
 import { runSweep } from '../../src/design/sweep/sweep-run';
+import { add, rational, rationalText, readRational, sub } from '../../src/ui/rational';
 
 const root = fileURLToPath(new URL('../../../', import.meta.url));
 beforeAll(() => {

@@ -1,17 +1,5 @@
 import { describe, expect, it } from 'vitest';
-import {
-  add,
-  compare,
-  coreReads,
-  equalSteps,
-  type Rational,
-  rational,
-  rationalText,
-  readRational,
-  scale,
-  sub,
-  toNumber,
-} from '../../src/design/sweep/rational';
+import { coreReads } from '../../src/design/sweep/core-values';
 import { SweepClient, type SweepWorkerLike } from '../../src/design/sweep/sweep-client';
 import { classRegions } from '../../src/design/sweep/sweep-plot';
 import type { FromSweepWorker, SweepRequest } from '../../src/design/sweep/sweep-protocol';
@@ -25,6 +13,18 @@ import {
   sweepProblem,
 } from '../../src/design/sweep/sweep-run';
 import { refusedNote } from '../../src/design/sweep/sweep-section';
+import {
+  add,
+  compare,
+  equalSteps,
+  type Rational,
+  rational,
+  rationalText,
+  readRational,
+  scale,
+  sub,
+  toNumber,
+} from '../../src/ui/rational';
 
 describe('exact parameter values', () => {
   it('reads integers, fractions, decimals and e-notation exactly', () => {

@@ -9,10 +9,7 @@
 import { formatCount } from '../../ui/format';
 import {
   add,
-  CORE_DIGITS,
-  CORE_EXPONENT,
   compare,
-  coreReads,
   equalSteps,
   negate,
   type Rational,
@@ -20,9 +17,9 @@ import {
   rationalText,
   scale,
   sub,
-  textSize,
   toNumber,
-} from './rational';
+} from '../../ui/rational';
+import { CORE_DIGITS, CORE_EXPONENT, coreReads, textSize } from './core-values';
 import { classChangeProven } from './sweep-class';
 
 /** Most values of one sweep, and fewest. */

@@ -3,7 +3,7 @@
 
 import { smoothnessAt } from '../../core/schemes';
 import { loadCore } from '../../core/wasm';
-import { readRational } from './rational';
+import { readRational } from '../../ui/rational';
 import { pointOfSmoothness } from './sweep-point';
 import type { FromSweepWorker, SweepRequest } from './sweep-protocol';
 import { runSweep, sweepProblem } from './sweep-run';
