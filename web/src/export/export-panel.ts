@@ -24,17 +24,20 @@ import { buildSvg, svgRefusal, svgSizeNote } from './svg';
 
 type Format = 'svg' | 'png' | 'csv' | 'json' | 'obj' | 'mask-tex' | 'mask-csv';
 
+/** What the SVG and PNG buttons save in each view. */
+const PICTURE = 'The picture (in 3D: the panels as shown; scaling: the plot shown)';
+
 const BUTTONS: readonly { format: Format; label: string; title: string; views: readonly ViewName[] }[] = [
   {
     format: 'svg',
     label: 'SVG',
-    title: 'The picture (in 3D: the panels as shown; scaling: the plot shown) as a standalone SVG, every point',
+    title: `${PICTURE} as a standalone SVG, every point`,
     views: ['2d', '3d', 'scaling'],
   },
   {
     format: 'png',
     label: 'PNG 2×',
-    title: 'The picture (in 3D: the panels as shown; scaling: the plot shown) as a PNG at twice the screen size',
+    title: `${PICTURE} as a PNG at twice the screen size`,
     views: ['2d', '3d', 'scaling'],
   },
   {

@@ -3,12 +3,10 @@
 // vertex count (each path says so in data-point-count).
 
 import { drawPicture } from '../draw/picture';
-import { svgStringSurface, xmlEscape } from '../draw/svg-surface';
+import { svgStringSurface } from '../draw/svg-surface';
 import { formatCount } from '../ui/format';
 import { pictureRoot, svgFile } from './picture-file';
 import { canvasScene, finestCount, type Scene2d } from './scene2d';
-
-export { xmlEscape };
 
 /** Above this many refined points the SVG gets large (tens of MB); the caller may warn. */
 export const SVG_WARN_POINTS = 200_000;

@@ -17,11 +17,12 @@ import { encode, parse } from '../../src/app/url-state';
 import { iframeSnippet, pageBase, shareUrl } from '../../src/classroom/share-link';
 import { tracePolyline } from '../../src/draw/plane';
 import { SvgPath } from '../../src/draw/svg-path';
+import { xmlEscape } from '../../src/draw/svg-surface';
 import { exportFileName, maskFileName } from '../../src/export/names';
 import { objPolyline } from '../../src/export/obj';
 import { pointsCsv, pointsJson } from '../../src/export/points';
 import { viewForBox } from '../../src/export/scene2d';
-import { buildSvg, xmlEscape } from '../../src/export/svg';
+import { buildSvg } from '../../src/export/svg';
 import { comparisonProblem } from '../../src/state/budget';
 import { type AppState, DEFAULT_STATE } from '../../src/state/state';
 
